@@ -97,7 +97,9 @@ std::vector<Check> check_raster(gpu::Context& context, graph::TransientPool& poo
     auto ref = reference::RaycastImage::empty(s.k);
     raycast(ref, s, s.sphere, s.sphere_pose, 0, s.sphere_normals);
     raycast(ref, s, s.grid, s.grid_pose, s.sphere.triangle_count(), {});
-    return compare_with_raycast(*gpu, ref, s.k, "raster");
+    auto checks = compare_with_raycast(*gpu, ref, s.k, "raster");
+    checks.push_back(check_raster_shading(context, pool));
+    return checks;
 }
 
 std::vector<Check> compare_with_raycast(const RasterReadback& gpu_images, const reference::RaycastImage& ref,

@@ -19,6 +19,12 @@
 //                        triangles ≥ 2 px across).
 //   raster.normal        max angle (rad) between normals on the depth pixels (the sphere's
 //                        interpolated vertex normals, the grid's face normals); tolerance 1e-3.
+//   raster.colour.textured  the textured, SH-lit colour target (both meshes with planar UVs and a
+//                        smooth pattern texture, two directional lights plus ambient in SH) against
+//                        reference::shade_textured at the ray-cast hit, max |Δ| over R, G, B in
+//                        [0, 1] on interior pixels of the same triangle. Tolerance 3/255: the 8-bit
+//                        target rounds (0.5/255), lavapipe's bilinear filter weights are 8-bit fixed
+//                        point (≤ ~1/255 on these gradients), sub-pixel snapping moves the UV.
 #include <string>
 #include <vector>
 
@@ -48,6 +54,8 @@ void read_back(graph::FrameGraph& graph, const RasterTargets& targets, RasterRea
 // named "<prefix>.depth", "<prefix>.triangle_id", … (tests reuse it on the face model).
 std::vector<conformance::Check> compare_with_raycast(const RasterReadback& gpu, const reference::RaycastImage& ref,
                                                      const Intrinsics& k, const std::string& prefix);
+// The textured colour check alone (part of check_raster()).
+conformance::Check check_raster_shading(gpu::Context& context, graph::TransientPool& pool);
 // The depth check of check_raster(), passing only if the triangle-id and coverage checks pass too
 // (their numbers are in its detail).
 conformance::Check check_raster_depth(gpu::Context& context, graph::TransientPool& pool);

@@ -1,5 +1,6 @@
 #include "compute/raster/raster_passes.h"
 
+#include <cassert>
 #include <vector>
 
 #include "common/raster_interface.h"
@@ -33,8 +34,20 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
          .depth_format = k_depth_buffer,
          .depth_compare = gpu::DepthCompare::greater});
 
+    const gpu::RasterPipeline* textured = graph.raster_pipeline(
+        {.vertex_shader = "raster/textured_vs",
+         .fragment_shader = "raster/textured_fs",
+         .bindings = {gpu::BindingKind::storage_buffer, gpu::BindingKind::storage_buffer,
+                      gpu::BindingKind::storage_buffer, gpu::BindingKind::storage_buffer,
+                      gpu::BindingKind::storage_buffer, gpu::BindingKind::sampled_image},
+         .push_constant_bytes = sizeof(shader::MeshRasterPush),
+         .color_formats = {k_colour, k_depth, k_normal, k_triangle, k_barycentric},
+         .depth_format = k_depth_buffer,
+         .depth_compare = gpu::DepthCompare::greater});
+
     struct Draw {
-        graph::BufferHandle positions, triangles, normals;
+        graph::BufferHandle positions, triangles, normals, uvs, lighting;
+        graph::ImageHandle albedo;
         uint32_t vertex_count;
         shader::MeshRasterPush push;
     };
@@ -63,7 +76,9 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
             d.out.depth_buffer = attach(into ? into->depth_buffer : graph::ImageHandle{}, k_depth_buffer,
                                         "raster.depth_buffer", graph::Access::depth_attachment);
             for (const MeshRasterInput& mesh : meshes) {
-                Draw draw{b.read(mesh.positions), b.read(mesh.triangles), {}, 3 * mesh.triangle_count, {}};
+                Draw draw{.positions = b.read(mesh.positions),
+                          .triangles = b.read(mesh.triangles),
+                          .vertex_count = 3 * mesh.triangle_count};
                 // Without normals the positions stand in for binding 2, which the shader then ignores.
                 draw.normals = mesh.normals.valid() ? b.read(mesh.normals) : draw.positions;
                 draw.push.smooth_normals = mesh.normals.valid() ? 1u : 0u;
@@ -72,10 +87,15 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
                 draw.push.ndc_scale = glm::vec2(2.0 / k.width, 2.0 / k.height);
                 draw.push.near_m = view.near_m;
                 draw.push.triangle_offset = mesh.triangle_offset;
+                if (mesh.uvs.valid() && mesh.albedo.valid()) {
+                    draw.uvs = b.read(mesh.uvs);
+                    draw.albedo = b.read(mesh.albedo, graph::Access::sampled_read);
+                    draw.lighting = b.read(view.lighting);  // an invalid handle fails compile()
+                }
                 d.draws.push_back(draw);
             }
         },
-        [pipeline](const Data& d, graph::PassContext& ctx) {
+        [pipeline, textured](const Data& d, graph::PassContext& ctx) {
             using graph::ColorAttachment;
             auto colour = [&](graph::ImageHandle h, glm::vec4 clear) {
                 ColorAttachment a = ColorAttachment::cleared(h, clear);
@@ -87,9 +107,40 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
             ctx.begin_rendering({colour(d.out.colour, glm::vec4(0, 0, 0, 1)), colour(d.out.depth, glm::vec4(0)),
                                  colour(d.out.normal, glm::vec4(0)), triangle, colour(d.out.barycentric, glm::vec4(0))},
                                 {.image = d.out.depth_buffer, .clear = 0.0f, .load = d.load});
-            for (const Draw& draw : d.draws)
-                if (draw.vertex_count) ctx.draw(pipeline, {draw.positions, draw.triangles, draw.normals}, draw.push, draw.vertex_count);
+            for (const Draw& draw : d.draws) {
+                if (!draw.vertex_count) continue;
+                if (draw.albedo.valid())
+                    ctx.draw(textured, {draw.positions, draw.triangles, draw.normals, draw.uvs, draw.lighting, draw.albedo},
+                             draw.push, draw.vertex_count);
+                else
+                    ctx.draw(pipeline, {draw.positions, draw.triangles, draw.normals}, draw.push, draw.vertex_count);
+            }
             ctx.end_rendering();
+        }).out;
+}
+
+graph::ImageHandle add_texture_upload(graph::FrameGraph& graph, graph::ImageHandle image, uint32_t width,
+                                      uint32_t height, std::span<const uint32_t> texels) {
+    assert(texels.size() == size_t(width) * height);
+    const shader::TextureUploadPush push{width, height, 0, 0};
+    const gpu::ComputePipeline* pipeline = graph.compute_pipeline(
+        {.shader = "raster/texture_upload",
+         .bindings = {gpu::BindingKind::storage_buffer, gpu::BindingKind::storage_image},
+         .push_constant_bytes = sizeof(push)});
+    const graph::BufferHandle source = graph.upload_new_buffer("raster.texture.texels", texels.data(), texels.size_bytes());
+    struct Data {
+        graph::BufferHandle texels;
+        graph::ImageHandle out;
+    };
+    return graph.add_pass<Data>(
+        "raster.texture.upload", graph::PassKind::compute,
+        [&](graph::PassBuilder& b, Data& d) {
+            d.texels = b.read(source);
+            d.out = b.write(image, graph::Access::storage_write);
+        },
+        [pipeline, push](const Data& d, graph::PassContext& ctx) {
+            constexpr uint32_t g = HEADON_RASTER_UPLOAD_GROUP;
+            ctx.dispatch(pipeline, {d.texels, d.out}, push, {(push.width + g - 1) / g, (push.height + g - 1) / g, 1});
         }).out;
 }
 

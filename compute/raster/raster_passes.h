@@ -10,7 +10,10 @@
 // mesh winding is not assumed, so closed meshes and open ones (the face mask) both render.
 //
 // Targets (all width × height of the intrinsics):
-//   colour        RGBA8     headlight-shaded grey preview (albedo and lighting come later)
+//   colour        RGBA8     meshes with `uvs` and `albedo`: albedo(uv) ⊙ SH irradiance(normal), the
+//                           2nd-order spherical-harmonics model of glsl/common/raster_interface.h
+//                           (ShLighting, RasterView::lighting), clamped to [0, 1]; other meshes:
+//                           a headlight-shaded grey preview
 //   depth         R32F      camera z in metres of the nearest surface, 0 where nothing was drawn
 //   normal        RGBA32F   camera-space unit normal: interpolated vertex normals where the mesh has
 //                           them, else the face normal by winding (cross(b − a, c − a)); 0 where empty
@@ -38,11 +41,18 @@ struct MeshRasterInput {
     // target interpolates it (normalised per pixel); without it the normal is the face's, by
     // winding. The pose must be rigid (no scale) for normals to rotate with it.
     graph::BufferHandle normals;
+    // Optional, together: vec2 per vertex (glTF convention, origin top left) and an RGBA8 UNORM
+    // image sampled with linear filtering, clamp to edge, level 0 (add_texture_upload). With both,
+    // the colour target is the textured, SH-lit albedo; the other targets are unchanged.
+    graph::BufferHandle uvs;
+    graph::ImageHandle albedo;
 };
 
 struct RasterView {
     Intrinsics intrinsics;
     float near_m = 0.05f;  // nearer geometry is clipped
+    // shader::ShLighting (144 bytes); required when a mesh is textured.
+    graph::BufferHandle lighting;
 };
 
 struct RasterTargets {
@@ -56,5 +66,11 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
 inline RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view, const MeshRasterInput& mesh) {
     return add_mesh_raster(graph, view, std::span<const MeshRasterInput>(&mesh, 1));
 }
+
+// Writes RGBA8 texels (R in the low byte, row-major, width × height) into `image`, an RGBA8
+// UNORM image with storage and sampled usage (e.g. a persistent texture, once); returns its
+// next version, ready to be sampled as MeshRasterInput::albedo.
+graph::ImageHandle add_texture_upload(graph::FrameGraph& graph, graph::ImageHandle image, uint32_t width,
+                                      uint32_t height, std::span<const uint32_t> texels);
 
 }  // namespace headon::raster

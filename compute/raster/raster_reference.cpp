@@ -68,4 +68,31 @@ void raycast_mesh(RaycastImage& image, const Intrinsics& k, std::span<const glm:
     }
 }
 
+glm::dvec4 sample_bilinear(const Image<glm::u8vec4>& texture, glm::dvec2 uv) {
+    const double x = uv.x * texture.width - 0.5, y = uv.y * texture.height - 0.5;
+    const double x0 = std::floor(x), y0 = std::floor(y);
+    const double fx = x - x0, fy = y - y0;
+    auto texel = [&](double tx, double ty) {
+        const int cx = std::clamp(int(tx), 0, texture.width - 1), cy = std::clamp(int(ty), 0, texture.height - 1);
+        return glm::dvec4(texture.at(cx, cy)) / 255.0;
+    };
+    return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +
+           fy * ((1 - fx) * texel(x0, y0 + 1) + fx * texel(x0 + 1, y0 + 1));
+}
+
+glm::dvec3 sh_irradiance(const std::array<glm::dvec3, 9>& c, const glm::dvec3& n) {
+    return c[0] * 0.282095 + c[1] * (0.488603 * n.y) + c[2] * (0.488603 * n.z) + c[3] * (0.488603 * n.x) +
+           c[4] * (1.092548 * n.x * n.y) + c[5] * (1.092548 * n.y * n.z) + c[6] * (0.315392 * (3 * n.z * n.z - 1)) +
+           c[7] * (1.092548 * n.x * n.z) + c[8] * (0.546274 * (n.x * n.x - n.y * n.y));
+}
+
+glm::dvec3 shade_textured(const Image<glm::u8vec4>& texture, std::span<const glm::dvec2> uvs, const glm::uvec3& tri,
+                          const glm::dvec2& barycentric, const glm::dvec3& normal,
+                          const std::array<glm::dvec3, 9>& lighting) {
+    const glm::dvec2 uv = (1 - barycentric.x - barycentric.y) * uvs[tri.x] + barycentric.x * uvs[tri.y] +
+                          barycentric.y * uvs[tri.z];
+    const glm::dvec3 albedo(sample_bilinear(texture, uv));
+    return glm::clamp(albedo * sh_irradiance(lighting, normal), 0.0, 1.0);
+}
+
 }  // namespace headon::raster::reference

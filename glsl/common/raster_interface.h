@@ -23,8 +23,25 @@ HEADON_CHECK_OFFSET(MeshRasterPush, ndc_scale, 80);
 HEADON_CHECK_OFFSET(MeshRasterPush, triangle_offset, 92);
 HEADON_CHECK_OFFSET(MeshRasterPush, smooth_normals, 96);
 
+// Second-order spherical-harmonics lighting of the textured colour target (raster_passes.h):
+//   colour = albedo(uv) ⊙ Σ_b coefficients[b].rgb · Y_b(n),   n the camera-space unit normal,
+// with the 9 real SH basis functions in the order Y00, Y1−1, Y10, Y11, Y2−2, Y2−1, Y20, Y21, Y22
+// (constants in glsl/raster/mesh_fragment.glsl and raster_reference.h). The model of the paper
+// (and of Face2Face): irradiance from the normal alone, no shadows, albedo times irradiance.
+struct ShLighting {
+    vec4 coefficients[9];  // rgb used, a = 0
+};
+HEADON_CHECK_SIZE(ShLighting, 144);
+
+// Push constants of raster/texture_upload.comp: packed RGBA8 texels → an RGBA8 storage image.
+struct TextureUploadPush {
+    uint width, height, pad0, pad1;
+};
+HEADON_CHECK_SIZE(TextureUploadPush, 16);
+
 HEADON_SHADER_NAMESPACE_END
 
 #define HEADON_RASTER_EMPTY_TRIANGLE 0xffffffffu
+#define HEADON_RASTER_UPLOAD_GROUP 8
 
 #endif
