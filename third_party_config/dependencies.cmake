@@ -8,3 +8,11 @@ find_program(HEADON_GLSLC glslc REQUIRED)
 find_package(TinyGLTF REQUIRED)  # Debian's shared build of tinygltf (TinyGLTF::TinyGLTF)
 find_package(OpenMesh REQUIRED)  # OpenMeshCore
 find_package(OpenEXR 3 REQUIRED)  # float32 depth in sequence folders (OpenEXR::OpenEXR)
+# Capture sources (engine/capture): V4L2 needs only the kernel headers (linux-libc-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBFREENECT REQUIRED IMPORTED_TARGET libfreenect)  # Kinect v1 (fakenect plays it back in tests)
+pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)        # RGB-D sensor discovery, hotplug
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)   # MJPEG frames
+pkg_check_modules(OPENNI2 REQUIRED IMPORTED_TARGET libopenni2)       # Asus Xtion / Orbbec
+find_library(HEADON_OPENNI2_LIBRARY OpenNI2 REQUIRED)  # Debian's libopenni2.pc names /usr/lib, the library is multiarch
+set(FAKENECT_LIBRARY_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/fakenect CACHE PATH "Debian's fakenect playback libfreenect")

@@ -1,0 +1,313 @@
+#include "engine/capture/file_source.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <variant>
+
+#include "engine/capture/frame_queue.h"
+#include "engine/io/image_io.h"
+#include "engine/io/image_write.h"
+#include "engine/io/import/importer.h"
+#include "engine/io/sequence.h"
+
+namespace headon::capture {
+namespace {
+
+std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
+
+// One decoded frame of a file.
+struct FileFrame {
+    int64_t timestamp_us = 0;
+    std::optional<int64_t> depth_timestamp_us;
+    Image<glm::u8vec3> color;
+    Image<uint16_t> depth;
+};
+
+// Where frames come from: a sequence folder read by index, or an importer (video, 7-Scenes, …)
+// read in order. Both can restart for ?loop=1.
+class FrameReader {
+public:
+    virtual ~FrameReader() = default;
+    virtual Result<std::optional<FileFrame>> next() = 0;  // nullopt at the end
+    virtual Result<void> restart() = 0;
+};
+
+// Depth in the stream's own units, or metres rounded to millimetres (EXR).
+Image<uint16_t> metres_to_mm(const Image<float>& metres) {
+    Image<uint16_t> mm(metres.width, metres.height);
+    for (size_t i = 0; i < mm.pixels.size(); ++i) {
+        const double v = std::round(double(metres.pixels[i]) * 1000.0);
+        mm.pixels[i] = std::isfinite(v) && v > 0 && v <= 65535 ? uint16_t(v) : uint16_t(0);
+    }
+    return mm;
+}
+
+class SequenceReader final : public FrameReader {
+public:
+    SequenceReader(io::Sequence sequence, size_t limit) : m_sequence(std::move(sequence)), m_limit(limit) {}
+    Result<std::optional<FileFrame>> next() override {
+        if (m_index >= std::min(m_limit, m_sequence.frames.size())) return std::optional<FileFrame>();
+        auto frame = io::read_frame(m_sequence, m_index);
+        if (!frame) return frame.error();
+        const io::SequenceFrameEntry& entry = m_sequence.frames[m_index++];
+        FileFrame out;
+        out.timestamp_us = entry.timestamp_us;
+        out.depth_timestamp_us = entry.depth_timestamp_us;
+        out.color = std::move(frame->color);
+        out.depth = m_sequence.info.depth && m_sequence.info.depth->encoding == io::DepthEncoding::exr_f32
+                        ? metres_to_mm(frame->depth_m)
+                        : std::move(frame->depth_raw);
+        return std::optional<FileFrame>(std::move(out));
+    }
+    Result<void> restart() override {
+        m_index = 0;
+        return {};
+    }
+
+private:
+    io::Sequence m_sequence;
+    size_t m_limit;
+    size_t m_index = 0;
+};
+
+class ImporterReader final : public FrameReader {
+public:
+    ImporterReader(std::string kind, std::filesystem::path path, io::ImportOptions options,
+                   std::unique_ptr<io::Importer> importer)
+        : m_kind(std::move(kind)), m_path(std::move(path)), m_options(options), m_importer(std::move(importer)) {}
+    Result<std::optional<FileFrame>> next() override {
+        auto frame = m_importer->next();
+        if (!frame) return frame.error();
+        if (!*frame) return std::optional<FileFrame>();
+        io::WriterFrame& f = **frame;
+        FileFrame out;
+        out.timestamp_us = f.timestamp_us;
+        out.depth_timestamp_us = f.depth_timestamp_us;
+        if (auto* path = std::get_if<std::filesystem::path>(&f.color)) {
+            auto image = io::read_color(*path);
+            if (!image) return image.error();
+            out.color = std::move(*image);
+        } else if (auto* image = std::get_if<Image<glm::u8vec3>>(&f.color)) {
+            out.color = std::move(*image);
+        }
+        if (auto* path = std::get_if<std::filesystem::path>(&f.depth)) {
+            if (path->extension() == ".exr") {
+                auto metres = io::read_exr_depth(*path);
+                if (!metres) return metres.error();
+                out.depth = metres_to_mm(*metres);
+            } else {
+                auto raw = io::read_depth_png(*path);
+                if (!raw) return raw.error();
+                out.depth = std::move(*raw);
+            }
+        } else if (auto* raw = std::get_if<Image<uint16_t>>(&f.depth)) {
+            out.depth = std::move(*raw);
+        } else if (auto* metres = std::get_if<Image<float>>(&f.depth)) {
+            out.depth = metres_to_mm(*metres);
+        }
+        return std::optional<FileFrame>(std::move(out));
+    }
+    Result<void> restart() override {
+        auto importer = io::open_importer(m_kind, m_path, m_options);
+        if (!importer) return importer.error();
+        m_importer = std::move(*importer);
+        return {};
+    }
+
+private:
+    std::string m_kind;
+    std::filesystem::path m_path;
+    io::ImportOptions m_options;
+    std::unique_ptr<io::Importer> m_importer;
+};
+
+class FileSource final : public CaptureSource {
+public:
+    FileSource(SourceInfo info, std::unique_ptr<FrameReader> reader, bool realtime, bool loop, int64_t period_us)
+        : m_info(std::move(info)), m_reader(std::move(reader)), m_realtime(realtime), m_loop(loop), m_period_us(period_us) {}
+    ~FileSource() override { stop(); }
+
+    const SourceInfo& info() const override { return m_info; }
+
+    Result<void> start(FrameQueue& queue) override {
+        std::lock_guard lock(m_mutex);
+        if (m_thread.joinable()) return make_error(m_info.spec + ": already started");
+        m_queue = &queue;
+        m_stop = false;
+        m_status.state = SourceState::running;
+        m_thread = std::thread([this] { run(); });
+        return {};
+    }
+
+    void stop() override {
+        {
+            std::lock_guard lock(m_mutex);
+            if (!m_thread.joinable()) return;
+            m_stop = true;
+        }
+        m_wake.notify_all();
+        // A push waiting for space in a full queue must be released too.
+        m_queue->close(m_info.spec + ": stopped", false);
+        m_thread.join();
+    }
+
+    SourceStatus status() const override {
+        std::lock_guard lock(m_mutex);
+        return m_status;
+    }
+
+private:
+    // Sleeps until `due_us` (steady clock) unless stopped; false when stopped.
+    bool wait_until(int64_t due_us) {
+        std::unique_lock lock(m_mutex);
+        while (!m_stop) {
+            const int64_t now = steady_now_us();
+            if (now >= due_us) return true;
+            m_wake.wait_for(lock, std::chrono::microseconds(due_us - now));
+        }
+        return false;
+    }
+
+    void finish(SourceState state, const std::string& reason) {
+        {
+            std::lock_guard lock(m_mutex);
+            m_status.state = state;
+            if (state == SourceState::failed) m_status.error = reason;
+        }
+        m_queue->close(reason, state == SourceState::failed);
+    }
+
+    void run() {
+        int64_t first_ts = 0, start_wall = 0, loop_offset = 0, last_ts = 0;
+        bool first = true;
+        uint64_t sequence = 0;
+        for (;;) {
+            if (std::lock_guard lock(m_mutex); m_stop) return;
+            const int64_t read_start = steady_now_us();
+            auto frame = m_reader->next();
+            if (!frame) return finish(SourceState::failed, m_info.spec + ": " + frame.error().reason);
+            if (!*frame) {
+                if (!m_loop || first) return finish(SourceState::ended, m_info.spec + ": end of file after " +
+                                                                      std::to_string(sequence) + " frames");
+                if (auto ok = m_reader->restart(); !ok) return finish(SourceState::failed, m_info.spec + ": " + ok.error().reason);
+                loop_offset += last_ts - first_ts + m_period_us;
+                first = true;
+                continue;
+            }
+            FileFrame& f = **frame;
+            if (first && loop_offset == 0) first_ts = f.timestamp_us;
+            if (first && start_wall == 0) start_wall = read_start;
+            first = false;
+            const int64_t ts = f.timestamp_us + loop_offset;
+            last_ts = f.timestamp_us;
+            int64_t arrival = read_start;
+            if (m_realtime) {
+                // When a camera would have delivered it; reading and decoding happen after that.
+                arrival = start_wall + (ts - first_ts);
+                if (!wait_until(arrival)) return;
+            }
+            const bool wait = !m_realtime;
+            if (!f.color.empty()) {
+                ColorFrame c{.timestamp_us = ts, .arrival_us = arrival, .sequence = sequence, .rgb = std::move(f.color)};
+                if (!m_queue->push_color(std::move(c), wait)) return;
+            }
+            if (!f.depth.empty()) {
+                const int64_t dts = f.depth_timestamp_us ? *f.depth_timestamp_us + loop_offset : ts;
+                DepthFrame d{.timestamp_us = dts, .arrival_us = arrival, .sequence = sequence, .depth = std::move(f.depth)};
+                if (!m_queue->push_depth(std::move(d), wait)) return;
+            }
+            ++sequence;
+            std::lock_guard lock(m_mutex);
+            m_status.color_frames += m_info.has_color;
+            m_status.depth_frames += m_info.has_depth;
+        }
+    }
+
+    SourceInfo m_info;
+    std::unique_ptr<FrameReader> m_reader;
+    bool m_realtime, m_loop;
+    int64_t m_period_us;
+    FrameQueue* m_queue = nullptr;
+    mutable std::mutex m_mutex;
+    std::condition_variable m_wake;
+    bool m_stop = false;
+    SourceStatus m_status;
+    std::thread m_thread;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<CaptureSource>> open_file_source(const SourceSpec& spec) {
+    if (auto ok = check_known_options(spec, {"pace", "loop", "frames", "from"}); !ok) return ok.error();
+    const std::string text = spec.kind + ":" + spec.location;
+    const std::string pace = spec.options.count("pace") ? spec.options.at("pace") : "realtime";
+    if (pace != "realtime" && pace != "fast")
+        return make_error(text + ": option pace=" + pace + " is not realtime or fast");
+    auto loop = int_option(spec, "loop", 0, 0, 1);
+    if (!loop) return loop.error();
+    auto frames = int_option(spec, "frames", 0, 0, 100'000'000);
+    if (!frames) return frames.error();
+    const std::filesystem::path path = spec.location;
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) return make_error(text + ": no such file or folder " + quoted(path));
+
+    SourceInfo info;
+    info.spec = spec.kind + ":" + spec.location;
+    for (const auto& [k, v] : spec.options) info.spec += (k == spec.options.begin()->first ? "?" : "&") + k + "=" + v;
+    std::unique_ptr<FrameReader> reader;
+    io::SequenceInfo seq_info;
+    size_t count = 0;
+    int64_t first_ts = 0, last_ts = 0, max_gap = 0;
+    std::string from = spec.options.count("from") ? spec.options.at("from") : "";
+    if (from.empty()) from = io::is_sequence_dir(path) ? "sequence" : std::filesystem::is_directory(path, ec) ? "7scenes" : "video";
+    if (from == "sequence") {
+        auto sequence = io::open_sequence(path);
+        if (!sequence) return make_error(text + ": " + sequence.error().reason);
+        seq_info = sequence->info;
+        count = *frames ? std::min(size_t(*frames), sequence->frames.size()) : sequence->frames.size();
+        first_ts = sequence->frames.front().timestamp_us;
+        last_ts = sequence->frames[count - 1].timestamp_us;
+        for (const auto& f : sequence->frames)
+            if (f.depth_timestamp_us) max_gap = std::max(max_gap, std::abs(*f.depth_timestamp_us - f.timestamp_us));
+        info.notes = "sequence folder " + quoted(path);
+        reader = std::make_unique<SequenceReader>(std::move(*sequence), count);
+    } else {
+        io::ImportOptions options;
+        if (*frames) options.max_frames = size_t(*frames);
+        auto importer = io::open_importer(from, path, options);
+        if (!importer) return make_error(text + ": " + importer.error().reason);
+        seq_info = (*importer)->info();
+        count = (*importer)->frame_count();
+        info.notes = from + " " + quoted(path) + " read through the importer of `headon convert --from " + from + "`";
+        reader = std::make_unique<ImporterReader>(from, path, options, std::move(*importer));
+    }
+    info.sensor = seq_info.sensor.empty() ? "file" : seq_info.sensor;
+    if (seq_info.color) {
+        info.has_color = true;
+        info.color_width = seq_info.color->width;
+        info.color_height = seq_info.color->height;
+        if (seq_info.color->calibration) info.color_intrinsics = seq_info.color->calibration->pinhole;
+    }
+    if (seq_info.depth) {
+        info.has_depth = true;
+        info.depth_width = seq_info.depth->width;
+        info.depth_height = seq_info.depth->height;
+        const bool exr = seq_info.depth->encoding == io::DepthEncoding::exr_f32;
+        info.depth_unit_m = exr ? 0.001 : seq_info.depth->unit_m;
+        if (exr) info.notes += "; float metres handed out as millimetres, rounded";
+        if (seq_info.depth->calibration) info.depth_intrinsics = seq_info.depth->calibration->pinhole;
+    }
+    info.depth_to_color = seq_info.depth_to_color;
+    // Frame rate from the timestamps (the nominal rate when there is one frame).
+    info.nominal_fps = count > 1 && last_ts > first_ts ? 1e6 * double(count - 1) / double(last_ts - first_ts) : 30.0;
+    const auto period_us = int64_t(std::llround(1e6 / info.nominal_fps));
+    info.pair_gap_us = std::max<int64_t>(period_us / 2, max_gap + 1);
+    return std::unique_ptr<CaptureSource>(
+        std::make_unique<FileSource>(std::move(info), std::move(reader), pace == "realtime", *loop == 1, period_us));
+}
+
+}  // namespace headon::capture
