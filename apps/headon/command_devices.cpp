@@ -8,6 +8,7 @@ namespace headon::cli {
 
 int run_devices(Args& args) {
     if (!args.finish("devices")) return 2;
+    print_capture_devices();  // cameras and sensors first (devices_capture.cpp)
     auto devices = gpu::list_devices();
     if (!devices) {
         std::fprintf(stderr, "headon devices: %s\n", devices.error().reason.c_str());

@@ -28,11 +28,16 @@ struct FileFrame {
 };
 
 // Where frames come from: a sequence folder read by index, or an importer (video, 7-Scenes, …)
-// read in order. Both can restart for ?loop=1.
+// read in order. Both can restart for ?loop=1. The next frame's timestamp is known before its
+// images are decoded, so real-time playback can wait first and decode when the frame is due, as a
+// camera delivers a frame and then it is decoded.
 class FrameReader {
 public:
     virtual ~FrameReader() = default;
-    virtual Result<std::optional<FileFrame>> next() = 0;  // nullopt at the end
+    // The next frame's timestamp (µs), nullopt at the end.
+    virtual Result<std::optional<int64_t>> peek() = 0;
+    // Decodes the frame peek() announced.
+    virtual Result<FileFrame> read() = 0;
     virtual Result<void> restart() = 0;
 };
 
@@ -49,8 +54,11 @@ Image<uint16_t> metres_to_mm(const Image<float>& metres) {
 class SequenceReader final : public FrameReader {
 public:
     SequenceReader(io::Sequence sequence, size_t limit) : m_sequence(std::move(sequence)), m_limit(limit) {}
-    Result<std::optional<FileFrame>> next() override {
-        if (m_index >= std::min(m_limit, m_sequence.frames.size())) return std::optional<FileFrame>();
+    Result<std::optional<int64_t>> peek() override {
+        if (m_index >= std::min(m_limit, m_sequence.frames.size())) return std::optional<int64_t>();
+        return std::optional<int64_t>(m_sequence.frames[m_index].timestamp_us);
+    }
+    Result<FileFrame> read() override {
         auto frame = io::read_frame(m_sequence, m_index);
         if (!frame) return frame.error();
         const io::SequenceFrameEntry& entry = m_sequence.frames[m_index++];
@@ -61,7 +69,7 @@ public:
         out.depth = m_sequence.info.depth && m_sequence.info.depth->encoding == io::DepthEncoding::exr_f32
                         ? metres_to_mm(frame->depth_m)
                         : std::move(frame->depth_raw);
-        return std::optional<FileFrame>(std::move(out));
+        return out;
     }
     Result<void> restart() override {
         m_index = 0;
@@ -79,11 +87,18 @@ public:
     ImporterReader(std::string kind, std::filesystem::path path, io::ImportOptions options,
                    std::unique_ptr<io::Importer> importer)
         : m_kind(std::move(kind)), m_path(std::move(path)), m_options(options), m_importer(std::move(importer)) {}
-    Result<std::optional<FileFrame>> next() override {
-        auto frame = m_importer->next();
-        if (!frame) return frame.error();
-        if (!*frame) return std::optional<FileFrame>();
-        io::WriterFrame& f = **frame;
+    Result<std::optional<int64_t>> peek() override {
+        if (!m_pending) {
+            auto frame = m_importer->next();  // file names (or decoded video pixels) and the timestamp
+            if (!frame) return frame.error();
+            if (!*frame) return std::optional<int64_t>();
+            m_pending = std::move(**frame);
+        }
+        return std::optional<int64_t>(m_pending->timestamp_us);
+    }
+    Result<FileFrame> read() override {
+        io::WriterFrame f = std::move(*m_pending);
+        m_pending.reset();
         FileFrame out;
         out.timestamp_us = f.timestamp_us;
         out.depth_timestamp_us = f.depth_timestamp_us;
@@ -109,9 +124,10 @@ public:
         } else if (auto* metres = std::get_if<Image<float>>(&f.depth)) {
             out.depth = metres_to_mm(*metres);
         }
-        return std::optional<FileFrame>(std::move(out));
+        return out;
     }
     Result<void> restart() override {
+        m_pending.reset();
         auto importer = io::open_importer(m_kind, m_path, m_options);
         if (!importer) return importer.error();
         m_importer = std::move(*importer);
@@ -123,6 +139,7 @@ private:
     std::filesystem::path m_path;
     io::ImportOptions m_options;
     std::unique_ptr<io::Importer> m_importer;
+    std::optional<io::WriterFrame> m_pending;
 };
 
 class FileSource final : public CaptureSource {
@@ -187,10 +204,9 @@ private:
         uint64_t sequence = 0;
         for (;;) {
             if (std::lock_guard lock(m_mutex); m_stop) return;
-            const int64_t read_start = steady_now_us();
-            auto frame = m_reader->next();
-            if (!frame) return finish(SourceState::failed, m_info.spec + ": " + frame.error().reason);
-            if (!*frame) {
+            auto next_ts = m_reader->peek();
+            if (!next_ts) return finish(SourceState::failed, m_info.spec + ": " + next_ts.error().reason);
+            if (!*next_ts) {
                 if (!m_loop || first) return finish(SourceState::ended, m_info.spec + ": end of file after " +
                                                                       std::to_string(sequence) + " frames");
                 if (auto ok = m_reader->restart(); !ok) return finish(SourceState::failed, m_info.spec + ": " + ok.error().reason);
@@ -198,18 +214,20 @@ private:
                 first = true;
                 continue;
             }
-            FileFrame& f = **frame;
-            if (first && loop_offset == 0) first_ts = f.timestamp_us;
-            if (first && start_wall == 0) start_wall = read_start;
+            if (first && loop_offset == 0) first_ts = **next_ts;
+            if (start_wall == 0) start_wall = steady_now_us();
             first = false;
-            const int64_t ts = f.timestamp_us + loop_offset;
-            last_ts = f.timestamp_us;
-            int64_t arrival = read_start;
+            const int64_t ts = **next_ts + loop_offset;
+            last_ts = **next_ts;
+            int64_t arrival = steady_now_us();
             if (m_realtime) {
                 // When a camera would have delivered it; reading and decoding happen after that.
                 arrival = start_wall + (ts - first_ts);
                 if (!wait_until(arrival)) return;
             }
+            auto frame = m_reader->read();
+            if (!frame) return finish(SourceState::failed, m_info.spec + ": " + frame.error().reason);
+            FileFrame& f = *frame;
             const bool wait = !m_realtime;
             if (!f.color.empty()) {
                 ColorFrame c{.timestamp_us = ts, .arrival_us = arrival, .sequence = sequence, .rgb = std::move(f.color)};

@@ -2,6 +2,7 @@
 
 #include <libfreenect.h>
 
+#include <array>
 #include <condition_variable>
 #include <cstring>
 #include <mutex>
@@ -151,7 +152,7 @@ private:
         DepthFrame f{.timestamp_us = now, .arrival_us = now, .sequence = m_depth_seq++, .device_timestamp = timestamp,
                      .depth = Image<uint16_t>(kWidth, kHeight)};
         if (m_registered) std::memcpy(f.depth.pixels.data(), data, f.depth.size_bytes());
-        else for (size_t i = 0; i < f.depth.pixels.size(); ++i) f.depth.pixels[i] = kinect_raw_to_mm(data[i]);
+        else for (size_t i = 0; i < f.depth.pixels.size(); ++i) f.depth.pixels[i] = m_raw_to_mm[data[i] & 2047];
         m_queue->push_depth(std::move(f));
         m_frame_since_reconnect = true;
         std::lock_guard lock(m_mutex);
@@ -226,6 +227,13 @@ private:
     FrameQueue* m_queue = nullptr;
     uint64_t m_color_seq = 0, m_depth_seq = 0;
     bool m_frame_since_reconnect = false;  // written and read by the capture thread only
+    // kinect_raw_to_mm for every 11-bit value: a tan per pixel would delay the colour callback
+    // that follows behind the depth one by milliseconds and spoil the pairing by arrival time.
+    std::array<uint16_t, 2048> m_raw_to_mm = [] {
+        std::array<uint16_t, 2048> t{};
+        for (size_t r = 0; r < t.size(); ++r) t[r] = kinect_raw_to_mm(uint16_t(r));
+        return t;
+    }();
     mutable std::mutex m_mutex;
     std::condition_variable m_wake;
     bool m_stop = false;

@@ -72,3 +72,4 @@ headon_e2e(odometry_bad_method EXPECT_FAIL
 set_tests_properties(e2e.odometry_missing_frame e2e.odometry_corrupt_png PROPERTIES FIXTURES_REQUIRED broken_sequences)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e/convert.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/e2e/capture.cmake)
