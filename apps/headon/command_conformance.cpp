@@ -20,6 +20,7 @@
 #include "compute/depth/registration.h"
 #include "compute/icp/icp_conformance.h"
 #include "compute/raster/raster_conformance.h"
+#include "compute/tsdf/tsdf_conformance.h"
 #include "engine/io/atomic_file.h"
 
 namespace headon::cli {
@@ -69,6 +70,8 @@ int run_conformance(Args& args) {
     }
     checks.push_back(icp::check_icp_degenerate(*gpu, pool));
     add(raster::check_raster(*gpu, pool));  // synthetic meshes: needs no data
+    for (const icp::ConformancePair* pair : {&inputs->synthetic, &inputs->real})
+        add(tsdf::check_tsdf_kernels(*gpu, pool, *pair));
 
     auto model = load_or_convert_face_model(face_model_path, ict);
     if (!model) {
