@@ -1,11 +1,13 @@
 // `headon odometry --sequence DIR [--first N] [--last M] [--method point-to-plane|hybrid]
-//                  [--mode frame-to-frame|keyframe] [--json FILE] [--trajectory OUT.txt]`
+//                  [--mode frame-to-frame|keyframe|frame-to-model [--voxel M]] [--json FILE]
+//                  [--trajectory OUT.txt]`
 // Runs the GPU odometry over a recorded RGB-D sequence (a sequence folder with sequence.json, or
 // the 7-Scenes layout: engine/io/rgbd_source.h) and scores it against the ground-truth poses.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
@@ -13,6 +15,7 @@
 #include "apps/headon/gpu_setup.h"
 #include "compute/eval/trajectory_metrics.h"
 #include "compute/icp/odometry.h"
+#include "compute/tsdf/model_tracker.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/rgbd_source.h"
 #include "engine/io/tum_trajectory.h"
@@ -28,7 +31,10 @@ void print_odometry_help() {
         "                        layout: DIR/frames/frame-NNNNNN.{depth.png,color.jpg,pose.txt}\n"
         "  --first N --last M    frame ids to use (default: all)\n"
         "  --method M            point-to-plane (default) or hybrid (adds the photometric term)\n"
-        "  --mode M              frame-to-frame (default) or keyframe\n"
+        "  --mode M              frame-to-frame (default), keyframe, or frame-to-model (ICP against the\n"
+        "                        TSDF model ray-cast at the previous pose, then fusion; point-to-plane)\n"
+        "  --voxel M             frame-to-model: TSDF voxel size in metres (default 0.01)\n"
+        "  --max-blocks N        frame-to-model: TSDF capacity in 8³-voxel blocks (default 65536)\n"
         "  --json FILE           write frames, ate_rmse_m, rpe_trans_m, rpe_rot_deg, ms_per_frame\n"
         "  --trajectory FILE     write the estimated trajectory (TUM format; the sequence's timestamps,\n"
         "                        7-Scenes: frame id / 30 Hz)\n"
@@ -58,6 +64,9 @@ int run_odometry(Args& args) {
     auto trajectory_path = args.value("--trajectory");
     icp::OdometryParams params;
     params.depth.bilateral_radius = args.integer("--bilateral-radius", params.depth.bilateral_radius);
+    const double voxel = std::atof(args.value("--voxel").value_or("0.01").c_str());
+    const int max_blocks = args.integer("--max-blocks", 65536);
+    bool frame_to_model = false;
     auto gpu = open_gpu(args, "odometry");
     if (!args.finish("odometry")) return 2;
     if (!sequence_dir) {
@@ -73,8 +82,9 @@ int run_odometry(Args& args) {
     }
     if (mode == "frame-to-frame") params.mode = icp::ReferenceMode::frame_to_frame;
     else if (mode == "keyframe") params.mode = icp::ReferenceMode::keyframe;
+    else if (mode == "frame-to-model") frame_to_model = true;
     else {
-        std::fprintf(stderr, "headon odometry: unknown --mode '%s' (frame-to-frame or keyframe)\n", mode.c_str());
+        std::fprintf(stderr, "headon odometry: unknown --mode '%s' (frame-to-frame, keyframe or frame-to-model)\n", mode.c_str());
         return 2;
     }
     if (!gpu) return 1;
@@ -109,6 +119,7 @@ int run_odometry(Args& args) {
     std::vector<glm::dmat4> estimated, groundtruth;
     std::vector<double> frame_ms, timestamps;
     std::unique_ptr<icp::RgbdOdometry> odometry;
+    std::unique_ptr<tsdf::ModelTracker> tracker;
     bool have_groundtruth = true;
     for (size_t i = 0; i < ids.size(); ++i) {
         auto frame = (*source)->load(ids[i], with_color);
@@ -119,7 +130,21 @@ int run_odometry(Args& args) {
         timestamps.push_back(frame->timestamp_s);
         if (frame->camera_to_world) groundtruth.push_back(*frame->camera_to_world);
         else have_groundtruth = false;
-        if (!odometry) {
+        if (frame_to_model && !tracker) {
+            tsdf::ModelTrackerParams tracker_params{.depth = params.depth, .icp = params.icp};
+            tracker_params.tsdf.voxel_size_m = float(voxel);
+            tracker_params.tsdf.max_blocks = uint32_t(std::max(max_blocks, 0));
+            tracker_params.tsdf.depth_min_m = params.depth.depth_min_m;
+            tracker_params.tsdf.depth_max_m = params.depth.depth_max_m;
+            auto created = tsdf::ModelTracker::create(*gpu, (*source)->intrinsics(), tracker_params, with_color,
+                                                      frame->camera_to_world.value_or(glm::dmat4(1.0)));
+            if (!created) {
+                std::fprintf(stderr, "headon odometry: %s\n", created.error().reason.c_str());
+                return 1;
+            }
+            tracker = std::move(*created);
+        }
+        if (!frame_to_model && !odometry) {
             glm::dmat4 origin = frame->camera_to_world.value_or(glm::dmat4(1.0));
             auto created = icp::RgbdOdometry::create(*gpu, (*source)->intrinsics(), params, with_color, origin);
             if (!created) {
@@ -128,7 +153,8 @@ int run_odometry(Args& args) {
             }
             odometry = std::move(*created);
         }
-        auto step = odometry->track(frame->depth_mm, with_color ? &frame->color : nullptr);
+        auto step = frame_to_model ? tracker->track(frame->depth_mm, nullptr)
+                                   : odometry->track(frame->depth_mm, with_color ? &frame->color : nullptr);
         if (!step) {
             std::fprintf(stderr, "headon odometry: frame %d: %s\n", ids[i], step.error().reason.c_str());
             return 1;

@@ -3,7 +3,7 @@
 // preprocessing into a persistent pyramid, coarse-to-fine alignment against the reference frame,
 // one readback of the 80-byte state). Frame-to-frame aligns to the previous frame; keyframe mode
 // keeps aligning to one keyframe until the overlap or the motion says to take a new one.
-// (Frame-to-model arrives with TSDF fusion.)
+// Frame-to-model tracking (against the fused TSDF) is tsdf::ModelTracker, compute/tsdf/model_tracker.h.
 #include <memory>
 #include <string>
 

@@ -52,6 +52,8 @@ headon_e2e(odometry_keyframe
           --json ${E2E_OUT}/odometry_keyframe.json
   JSON ${E2E_OUT}/odometry_keyframe.json CHECKS "frames>=100;ate_rmse_m<=0.020")
 
+include(${CMAKE_CURRENT_LIST_DIR}/tsdf.cmake)
+
 # Bad input: a clear message naming the file or folder, and a non-zero exit.
 add_test(NAME e2e.make_broken_sequences
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${SEVEN_SCENES}/frames -DOUT=${E2E_OUT}/broken
