@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/headon/commands.h"
+#include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
 #include "compute/conformance/inputs.h"
 #include "compute/face/face_conformance.h"
@@ -24,24 +25,6 @@
 #include "engine/io/atomic_file.h"
 
 namespace headon::cli {
-
-namespace {
-
-// The face model to check: the given .glb, or the ICT tarball converted into a temporary folder.
-Result<face::FaceModel> load_or_convert_face_model(const std::optional<std::string>& path,
-                                                   const std::filesystem::path& ict) {
-    if (path) return face::load_face_model(*path);
-    std::filesystem::path dir = std::filesystem::temp_directory_path() / ("headon-conformance-" + std::to_string(getpid()));
-    std::filesystem::create_directories(dir);
-    std::fprintf(stderr, "headon conformance: converting %s (pass --face-model FILE to skip this)\n", ict.c_str());
-    auto report = face::convert_ict({.input = ict, .output = dir / "face_model.glb"});
-    Result<face::FaceModel> model = report ? face::load_face_model(dir / "face_model.glb") : Result<face::FaceModel>(report.error());
-    std::error_code ec;
-    std::filesystem::remove_all(dir, ec);
-    return model;
-}
-
-}  // namespace
 
 int run_conformance(Args& args) {
     auto json_path = args.value("--json");
@@ -73,7 +56,7 @@ int run_conformance(Args& args) {
     for (const icp::ConformancePair* pair : {&inputs->synthetic, &inputs->real})
         add(tsdf::check_tsdf_kernels(*gpu, pool, *pair));
 
-    auto model = load_or_convert_face_model(face_model_path, ict);
+    auto model = load_or_convert_face_model(face_model_path, ict, "conformance");
     if (!model) {
         std::fprintf(stderr, "headon conformance: face kernels need a model: %s\n", model.error().reason.c_str());
         return 1;

@@ -17,6 +17,7 @@ void print_usage() {
         "  bench [--json FILE]          per-pass GPU times and peer libraries on the same input\n"
         "  convert --from KIND SRC --out DIR   dataset → sequence folder (see `headon convert --help`)\n"
         "  model convert --ict PATH --out FILE.glb   convert the ICT Face Model (see `headon model --help`)\n"
+        "  synth --actor SEED --scenario NAME --out DIR   synthetic RGB-D actor with ground truth (see `headon synth --help`)\n"
         "  record --source SPEC --out DIR [--frames N | --seconds S]   camera/sensor/file → sequence folder\n"
         "  play DIR [--realtime] [--compare REF]   play a sequence, print rate, jitter, drops\n"
         "  fakenect-dump --from DIR --out DUMP   Kinect frames → a fakenect recording (tests)\n"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return headon::cli::run_bench(args);
     if (command == "convert") return headon::cli::run_convert(args);
     if (command == "model") return headon::cli::run_model(args);
+    if (command == "synth") return headon::cli::run_synth(args);
     if (command == "record") return headon::cli::run_record(args);
     if (command == "play") return headon::cli::run_play(args);
     if (command == "fakenect-dump") return headon::cli::run_fakenect_dump(args);
