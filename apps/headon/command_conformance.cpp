@@ -21,6 +21,7 @@
 #include "compute/depth/registration.h"
 #include "compute/icp/icp_conformance.h"
 #include "compute/raster/raster_conformance.h"
+#include "compute/mesh/mesh_conformance.h"
 #include "compute/tsdf/tsdf_conformance.h"
 #include "engine/io/atomic_file.h"
 
@@ -55,6 +56,8 @@ int run_conformance(Args& args) {
     add(raster::check_raster(*gpu, pool));  // synthetic meshes: needs no data
     for (const icp::ConformancePair* pair : {&inputs->synthetic, &inputs->real})
         add(tsdf::check_tsdf_kernels(*gpu, pool, *pair));
+    for (const icp::ConformancePair* pair : {&inputs->synthetic, &inputs->real})
+        add(mesh::check_mesh_kernels(*gpu, pool, pair->target));
 
     auto model = load_or_convert_face_model(face_model_path, ict, "conformance");
     if (!model) {

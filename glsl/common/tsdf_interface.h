@@ -77,8 +77,8 @@ struct MeshPush {
     uint invocations;
     uint max_vertices;
     uint max_triangles;
-    uint flags;  // bit 0: colour
-    uint pad0;
+    uint flags;            // bit 0: colour
+    uint max_blocks_hint;  // the volume's capacity: blocks beyond it are not read
 };
 HEADON_CHECK_SIZE(MeshPush, 32);
 

@@ -4,6 +4,7 @@
 #include "compute/conformance/inputs.h"
 #include "compute/icp/icp_passes.h"
 #include "compute/common/gpu_run.h"
+#include "compute/mesh/mesh_conformance.h"
 #include "compute/tsdf/tsdf_conformance.h"
 #include "compute/tsdf/tsdf_volume.h"
 #include "gpu_test_context.h"
@@ -65,4 +66,14 @@ TEST_F(Tsdf, FullVolumeIsAnError) {
     auto full = volume->check_counters(counters);
     ASSERT_FALSE(full.ok());
     EXPECT_NE(full.error().reason.find("64 blocks"), std::string::npos) << full.error().reason;
+}
+
+TEST_F(Tsdf, MarchingCubesSynthetic) {
+    graph::TransientPool pool(gpu_context());
+    expect_all_pass(mesh::check_mesh_kernels(gpu_context(), pool, inputs().synthetic.target), 2);
+}
+
+TEST_F(Tsdf, MarchingCubesRealKinect) {
+    graph::TransientPool pool(gpu_context());
+    expect_all_pass(mesh::check_mesh_kernels(gpu_context(), pool, inputs().real.target), 2);
 }

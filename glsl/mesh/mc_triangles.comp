@@ -1,0 +1,67 @@
+#version 460
+// mesh.triangles: every voxel is the lower corner of one cube (corners: its centre and the next
+// seven voxel centres). Where all eight corners are observed, the cube's inside/outside pattern
+// selects its triangles from the case table (compute/mesh/mc_table.h), each corner of a triangle
+// being the vertex mesh.vertices placed on that grid edge, found through the edge's owner voxel.
+// CPU reference: mc_reference.cpp.
+#include "common/tsdf_interface.h"
+
+layout(local_size_x = 64) in;
+layout(std430, binding = 0) readonly buffer Keys { uint keys[]; };
+layout(std430, binding = 1) readonly buffer Values { uint values[]; };
+layout(std430, binding = 2) readonly buffer TsdfCountersBuffer { TsdfCounters tsdf_counters; };
+layout(std430, binding = 3) readonly buffer Blocks { ivec4 blocks[]; };
+layout(std430, binding = 4) readonly buffer Voxels { vec2 voxels[]; };
+layout(std430, binding = 5) readonly buffer Table { int table[]; };
+layout(std430, binding = 6) buffer Counters { MeshCounters counters; };
+layout(std430, binding = 7) readonly buffer EdgeVertex { uint edge_vertex[]; };
+layout(std430, binding = 8) writeonly buffer Triangles { uvec4 triangles[]; };
+layout(push_constant) uniform PushBlock { MeshPush pc; };
+
+#include "tsdf/hash.glsl"
+
+// Block index of voxel + o (o ∈ {0,1}³) given the voxel's own block.
+uint block_at(ivec3 voxel, ivec3 o, uint block) {
+    ivec3 c = voxel + o;
+    return all(equal(block_of(c), block_of(voxel))) ? block : lookup_block(block_of(c), pc.slot_mask);
+}
+
+void main() {
+    uint total = min(tsdf_counters.blocks, uint(pc.max_blocks_hint)) * 512u;
+    for (uint i = gl_GlobalInvocationID.x; i < total; i += pc.invocations) {
+        uint block = i >> 9;
+        uint v = i & 511u;
+        ivec3 voxel = blocks[block].xyz * 8 + ivec3(v & 7u, (v >> 3) & 7u, v >> 6);
+        uint pattern = 0u;
+        bool observed = true;
+        for (int c = 0; c < 8; ++c) {
+            ivec3 o = ivec3(c & 1, (c >> 1) & 1, c >> 2);
+            uint b = block_at(voxel, o, block);
+            vec2 value = b == HEADON_TSDF_EMPTY ? vec2(0.0) : voxels[b * 512u + local_index(voxel + o)];
+            observed = observed && value.y >= pc.min_weight;
+            pattern |= uint(value.x < 0.0) << uint(c);
+        }
+        if (!observed || pattern == 0u || pattern == 255u) continue;
+        int count = 0;
+        while (count < 5 && table[pattern * 16u + uint(count) * 3u] >= 0) ++count;
+        uint first = atomicAdd(counters.triangles, uint(count));
+        for (int t = 0; t < count; ++t) {
+            uvec3 ids;
+            for (int j = 0; j < 3; ++j) {
+                int e = table[pattern * 16u + uint(t * 3 + j)];
+                int axis = e / 4;
+                ivec3 o = ivec3(0);
+                o[(axis + 1) % 3] = e & 1;
+                o[(axis + 2) % 3] = (e >> 1) & 1;
+                uint b = block_at(voxel, o, block);
+                ids[j] = b == HEADON_TSDF_EMPTY ? HEADON_TSDF_EMPTY : edge_vertex[(b * 512u + local_index(voxel + o)) * 3u + uint(axis)];
+            }
+            uint slot = first + uint(t);
+            if (slot >= pc.max_triangles) {
+                atomicOr(counters.overflow, 2u);
+            } else {
+                triangles[slot] = uvec4(ids, 0u);
+            }
+        }
+    }
+}

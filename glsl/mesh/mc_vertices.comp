@@ -1,0 +1,62 @@
+#version 460
+// mesh.vertices: every voxel owns the three grid edges from its centre toward +x, +y, +z (to the
+// next voxel centre, possibly in a neighbouring block). Where both ends are observed (weight ≥
+// min_weight) and the tsdf changes sign (inside: tsdf < 0), the edge gets one vertex — at the linear
+// zero crossing, colour interpolated alike — shared by the up to four cubes around the edge, so the
+// mesh is welded by construction. CPU reference: mc_reference.cpp.
+#include "common/tsdf_interface.h"
+
+layout(local_size_x = 64) in;
+layout(constant_id = 0) const bool WITH_COLOR = false;
+layout(std430, binding = 0) readonly buffer Keys { uint keys[]; };
+layout(std430, binding = 1) readonly buffer Values { uint values[]; };
+layout(std430, binding = 2) readonly buffer TsdfCountersBuffer { TsdfCounters tsdf_counters; };
+layout(std430, binding = 3) readonly buffer Blocks { ivec4 blocks[]; };
+layout(std430, binding = 4) readonly buffer Voxels { vec2 voxels[]; };
+layout(std430, binding = 5) readonly buffer Colours { uint colours[]; };
+layout(std430, binding = 6) buffer Counters { MeshCounters counters; };
+layout(std430, binding = 7) writeonly buffer EdgeVertex { uint edge_vertex[]; };
+layout(std430, binding = 8) writeonly buffer Positions { vec4 positions[]; };
+layout(std430, binding = 9) writeonly buffer VertexColours { uint vertex_colours[]; };
+layout(std430, binding = 10) writeonly buffer VertexKeys { ivec4 vertex_keys[]; };
+layout(push_constant) uniform PushBlock { MeshPush pc; };
+
+#include "tsdf/hash.glsl"
+
+void main() {
+    uint total = min(tsdf_counters.blocks, uint(pc.max_blocks_hint)) * 512u;
+    for (uint i = gl_GlobalInvocationID.x; i < total; i += pc.invocations) {
+        uint block = i >> 9;
+        uint v = i & 511u;
+        ivec3 voxel = blocks[block].xyz * 8 + ivec3(v & 7u, (v >> 3) & 7u, v >> 6);
+        vec2 here = voxels[i];
+        for (int axis = 0; axis < 3; ++axis) {
+            ivec3 other = voxel;
+            other[axis] += 1;
+            uint other_block = (v >> (3u * uint(axis)) & 7u) == 7u ? lookup_block(block_of(other), pc.slot_mask) : block;
+            uint other_index = other_block * 512u + local_index(other);
+            vec2 there = other_block == HEADON_TSDF_EMPTY ? vec2(0.0) : voxels[other_index];
+            bool crossing = all(bvec3(here.y >= pc.min_weight, there.y >= pc.min_weight, (here.x < 0.0) != (there.x < 0.0)));
+            uint id = HEADON_TSDF_EMPTY;
+            if (crossing) {
+                id = atomicAdd(counters.vertices, 1u);
+                if (id >= pc.max_vertices) {
+                    atomicOr(counters.overflow, 1u);
+                    id = HEADON_TSDF_EMPTY;
+                } else {
+                    float s = here.x / (here.x - there.x);
+                    vec3 p = vec3(voxel) + 0.5;
+                    p[axis] += s;
+                    positions[id] = vec4(p * pc.voxel_size, 1.0);
+                    vertex_keys[id] = ivec4(voxel, axis);
+                    if (WITH_COLOR) {
+                        vec4 a = unpackUnorm4x8(colours[i]);
+                        vec4 b = unpackUnorm4x8(colours[other_index]);
+                        vertex_colours[id] = packUnorm4x8(mix(a, b, s));
+                    }
+                }
+            }
+            edge_vertex[i * 3u + uint(axis)] = id;
+        }
+    }
+}
