@@ -3,6 +3,10 @@
 // device give clear answers rather than crashes. Streaming from real sensors is not tested here.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+
 #include "engine/capture/openni_source.h"
 #include "engine/capture/source.h"
 #include "engine/capture/usb_discovery.h"
@@ -31,6 +35,22 @@ TEST(CaptureDiscovery, ListingTheBusAnswersEitherWay) {
         for (const UsbSensor& s : *sensors) EXPECT_TRUE(classify_usb(s.vendor, s.product)) << s.sensor.name;
     } else {
         EXPECT_NE(sensors.error().reason.find("libusb"), std::string::npos) << sensors.error().reason;
+    }
+}
+
+TEST(CaptureDiscovery, HotplugWatcherStartsAndStopsCleanly) {
+    std::atomic<int> arrivals{0};
+    auto watcher = UsbWatcher::start([&](const UsbSensor&, bool arrived) { arrivals += arrived ? 1 : 0; });
+    if (!watcher) {
+        EXPECT_NE(watcher.error().reason.find("libusb"), std::string::npos) << watcher.error().reason;
+        return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    watcher->reset();
+    // LIBUSB_HOTPLUG_ENUMERATE reports the sensors attached at start as arrivals.
+    auto sensors = list_usb_sensors();
+    if (sensors) {
+        EXPECT_EQ(arrivals.load(), int(sensors->size()));
     }
 }
 

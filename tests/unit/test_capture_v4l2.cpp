@@ -212,6 +212,27 @@ TEST(CaptureV4l2, DecodesMjpegWithLibjpegTurbo) {
     EXPECT_EQ(source->status().device_errors, 1u);
 }
 
+// Many UVC webcams send MJPEG frames without Huffman tables (DHT), relying on the standard ones.
+TEST(CaptureV4l2, DecodesMjpegFramesWithoutHuffmanTables) {
+    const auto jpeg = make_jpeg(640, 480);
+    std::vector<uint8_t> stripped(jpeg.begin(), jpeg.begin() + 2);
+    size_t i = 2, removed = 0;
+    while (i + 4 <= jpeg.size() && jpeg[i] == 0xFF && jpeg[i + 1] != 0xDA) {
+        const size_t length = size_t(jpeg[i + 2]) << 8 | jpeg[i + 3];
+        if (jpeg[i + 1] == 0xC4) ++removed;
+        else stripped.insert(stripped.end(), jpeg.begin() + long(i), jpeg.begin() + long(i + 2 + length));
+        i += 2 + length;
+    }
+    stripped.insert(stripped.end(), jpeg.begin() + long(i), jpeg.end());
+    ASSERT_GE(removed, 1u);
+    auto image = decode_mjpeg(stripped.data(), stripped.size(), 640, 480);
+    ASSERT_TRUE(image) << image.error().reason;
+    // tjCompress2 may have used optimised tables; the standard ones then decode other symbols.
+    // Either way the frame must not be refused; with the standard tables the pixels match.
+    for (int y = 0; y < 480; y += 5)
+        for (int x = 0; x < 640; x += 5) expect_near(image->at(x, y), glm::ivec3(block_color(x, y)), 3, x, y);
+}
+
 TEST(CaptureV4l2, DecodesZ16DepthExactly) {
     V4l2DeviceDouble dbl({depth_camera()});
     auto source = open(dbl, "v4l2:/dev/video2?width=640&height=480");
