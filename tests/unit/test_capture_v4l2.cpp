@@ -227,8 +227,8 @@ TEST(CaptureV4l2, DecodesMjpegFramesWithoutHuffmanTables) {
     ASSERT_GE(removed, 1u);
     auto image = decode_mjpeg(stripped.data(), stripped.size(), 640, 480);
     ASSERT_TRUE(image) << image.error().reason;
-    // tjCompress2 may have used optimised tables; the standard ones then decode other symbols.
-    // Either way the frame must not be refused; with the standard tables the pixels match.
+    // tjCompress2 (without TJFLAG_ACCURATE/optimised coding) writes the standard tables, so the
+    // decoder's stand-ins reproduce the frame.
     for (int y = 0; y < 480; y += 5)
         for (int x = 0; x < 640; x += 5) expect_near(image->at(x, y), glm::ivec3(block_color(x, y)), 3, x, y);
 }
