@@ -34,7 +34,7 @@ void print_odometry_help() {
         "  --mode M              frame-to-frame (default), keyframe, or frame-to-model (ICP against the\n"
         "                        TSDF model ray-cast at the previous pose, then fusion; point-to-plane)\n"
         "  --voxel M             frame-to-model: TSDF voxel size in metres (default 0.01)\n"
-        "  --max-blocks N        frame-to-model: TSDF capacity in 8³-voxel blocks (default 65536)\n"
+        "  --max-blocks N        frame-to-model: TSDF capacity in 8³-voxel blocks (default and most 32768)\n"
         "  --json FILE           write frames, ate_rmse_m, rpe_trans_m, rpe_rot_deg, ms_per_frame\n"
         "  --trajectory FILE     write the estimated trajectory (TUM format; the sequence's timestamps,\n"
         "                        7-Scenes: frame id / 30 Hz)\n"
@@ -65,7 +65,7 @@ int run_odometry(Args& args) {
     icp::OdometryParams params;
     params.depth.bilateral_radius = args.integer("--bilateral-radius", params.depth.bilateral_radius);
     const double voxel = std::atof(args.value("--voxel").value_or("0.01").c_str());
-    const int max_blocks = args.integer("--max-blocks", 65536);
+    const int max_blocks = args.integer("--max-blocks", 32768);
     bool frame_to_model = false;
     auto gpu = open_gpu(args, "odometry");
     if (!args.finish("odometry")) return 2;

@@ -17,6 +17,7 @@ void print_usage() {
         "  bench [--json FILE]          per-pass GPU times and peer libraries on the same input\n"
         "  convert --from KIND SRC --out DIR   dataset → sequence folder (see `headon convert --help`)\n"
         "  model convert --ict PATH --out FILE.glb   convert the ICT Face Model (see `headon model --help`)\n"
+        "  reconstruct --sequence DIR --out MESH   TSDF fusion + marching cubes (see `headon reconstruct --help`)\n"
         "  synth --actor SEED --scenario NAME --out DIR   synthetic RGB-D actor with ground truth (see `headon synth --help`)\n"
         "  record --source SPEC --out DIR [--frames N | --seconds S]   camera/sensor/file → sequence folder\n"
         "  play DIR [--realtime] [--compare REF]   play a sequence, print rate, jitter, drops\n"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (command == "odometry") return headon::cli::run_odometry(args);
     if (command == "bench") return headon::cli::run_bench(args);
     if (command == "convert") return headon::cli::run_convert(args);
+    if (command == "reconstruct") return headon::cli::run_reconstruct(args);
     if (command == "model") return headon::cli::run_model(args);
     if (command == "synth") return headon::cli::run_synth(args);
     if (command == "record") return headon::cli::run_record(args);

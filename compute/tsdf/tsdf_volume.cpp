@@ -54,8 +54,11 @@ Result<TsdfVolume> TsdfVolume::create(gpu::Context& context, const TsdfParams& p
         return make_error("tsdf: truncation " + std::to_string(params.truncation()) +
                           " m must be between 1 and 32 voxels");
     if (!(params.max_weight >= 1.0f)) return make_error("tsdf: the weight cap must be at least 1");
-    if (params.max_blocks < 16 || params.max_blocks > (1u << 22))
-        return make_error("tsdf: max_blocks " + std::to_string(params.max_blocks) + " is outside 16…4194304");
+    // The voxel buffer is bound whole: 8 bytes × 512 voxels per block must fit the 2^27-byte storage
+    // buffer range every Vulkan device guarantees (lavapipe offers no more).
+    if (params.max_blocks < 16 || params.max_blocks > k_max_blocks)
+        return make_error("tsdf: max_blocks " + std::to_string(params.max_blocks) + " is outside 16…" +
+                          std::to_string(k_max_blocks) + " (one buffer of 8-byte voxels must stay within 128 MiB)");
     if (!(params.depth_min_m > 0.0f && params.depth_max_m > params.depth_min_m))
         return make_error("tsdf: the depth range must satisfy 0 < min < max");
     TsdfVolume volume;

@@ -92,6 +92,10 @@ private:
     bool m_cleared = false;
 };
 
+// The most blocks a volume can hold: its voxel buffer (4 KiB per block) within the 128 MiB storage
+// buffer range Vulkan guarantees.
+constexpr uint32_t k_max_blocks = 32768;
+
 // Invocations of the strided TSDF dispatches (integrate, interval): enough to fill lavapipe's
 // threads several times over; a real GPU would want more.
 constexpr uint32_t k_strided_groups = 64;

@@ -10,3 +10,16 @@ headon_e2e(odometry_frame_to_model
 headon_e2e(odometry_frame_to_model_full EXPECT_FAIL EXPECT_OUTPUT "volume is full: all 256 blocks"
   COMMAND ${HEADON_TOOL} odometry --sequence ${SEVEN_SCENES} --first 0 --last 3 --mode frame-to-model
           --max-blocks 256)
+
+# The five Biwi frames (a near-static head and torso) fuse into a head-and-shoulders mesh at 4 mm.
+add_test(NAME e2e.reconstruct_biwi_convert
+         COMMAND ${HEADON_TOOL} convert --from biwi ${HEADON_SHARED_DIR}/data/rgbd/biwi_seq01
+                 --out ${E2E_OUT}/biwi_sequence --overwrite)
+set_tests_properties(e2e.reconstruct_biwi_convert PROPERTIES FIXTURES_SETUP biwi_sequence)
+headon_e2e(reconstruct_biwi
+  COMMAND ${HEADON_TOOL} reconstruct --sequence ${E2E_OUT}/biwi_sequence --out ${E2E_OUT}/biwi_mesh.ply
+          --voxel 0.004 --max-depth 1.5 --json ${E2E_OUT}/reconstruct_biwi.json
+  JSON ${E2E_OUT}/reconstruct_biwi.json CHECKS "frames>=5;triangles>=20000;blocks>=300;blocks<=2000")
+set_tests_properties(e2e.reconstruct_biwi PROPERTIES FIXTURES_REQUIRED biwi_sequence)
+headon_e2e(reconstruct_bad_extension EXPECT_FAIL EXPECT_OUTPUT "must end in .ply or .glb"
+  COMMAND ${HEADON_TOOL} reconstruct --sequence ${E2E_OUT}/biwi_sequence --out ${E2E_OUT}/mesh.obj)

@@ -1,0 +1,197 @@
+// `headon reconstruct --sequence DIR --out MESH [--voxel 0.004] [--json FILE] [--max-depth M]
+//                     [--first N] [--last M] [--max-blocks N]`
+// Fuses an RGB-D sequence into a TSDF with frame-to-model tracking (compute/tsdf/model_tracker.h),
+// extracts the surface by marching cubes on the GPU and writes: MESH (.ply or .glb, metres, in the
+// first frame's camera), MESH's stem + ".poses.txt" (per-frame camera-to-first-camera poses, TUM
+// format) and MESH's stem + ".png" (the mesh rendered from the first camera by the raster pass).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/headon/commands.h"
+#include "apps/headon/gpu_setup.h"
+#include "compute/common/gpu_run.h"
+#include "compute/mesh/marching_cubes.h"
+#include "compute/raster/raster_conformance.h"
+#include "compute/raster/raster_passes.h"
+#include "compute/tsdf/model_tracker.h"
+#include "engine/io/atomic_file.h"
+#include "engine/io/image_write.h"
+#include "engine/io/mesh_file.h"
+#include "engine/io/rgbd_source.h"
+#include "engine/io/tum_trajectory.h"
+
+namespace headon::cli {
+
+namespace {
+
+void print_reconstruct_help() {
+    std::puts(
+        "usage: headon reconstruct --sequence DIR --out MESH [options]\n"
+        "  --sequence DIR        a sequence folder (docs/formats.md) or the 7-Scenes layout\n"
+        "  --out MESH            the mesh: .ply (binary, with normals if any) or .glb; next to it\n"
+        "                        <stem>.poses.txt (TUM, camera to first camera) and <stem>.png (a picture)\n"
+        "  --voxel M             TSDF voxel size in metres (default 0.004)\n"
+        "  --max-depth M         depth cut in metres: farther samples are ignored (foreground; default 4)\n"
+        "  --first N --last M    frame ids to use (default: all)\n"
+        "  --max-blocks N        TSDF capacity in 8³-voxel blocks (default and most 32768)\n"
+        "  --json FILE           write frames, ms_per_frame, blocks, bytes, vertices, triangles\n"
+        "  --device D --validation");
+}
+
+Result<void> write_picture(gpu::Context& context, graph::TransientPool& pool, const io::TriangleMesh& mesh,
+                           const Intrinsics& k, const std::filesystem::path& path) {
+    std::vector<glm::vec4> positions;
+    for (const auto& p : mesh.positions) positions.emplace_back(p, 1.0f);
+    std::vector<glm::uvec4> triangles;
+    for (const auto& t : mesh.triangles) triangles.emplace_back(t, 0u);
+    raster::RasterReadback images;
+    auto ok = gpu_run::run_once(context, pool, [&](graph::FrameGraph& graph) {
+        raster::MeshRasterInput input{gpu_run::upload(graph, "reconstruct.positions", positions),
+                                      gpu_run::upload(graph, "reconstruct.triangles", triangles),
+                                      uint32_t(triangles.size()), glm::mat4(1.0f), 0, {}};
+        raster::RasterTargets targets = raster::add_mesh_raster(graph, {k, 0.05f}, input);
+        gpu_run::read_into(graph, "reconstruct.picture", graph.copy_image_to_new_buffer("reconstruct.picture.copy", targets.colour),
+                           images.colour);
+    });
+    if (!ok) return ok;
+    Image<glm::u8vec3> picture(k.width, k.height);
+    for (size_t i = 0; i < picture.pixels.size() && i < images.colour.size(); ++i) {
+        const uint32_t c = images.colour[i];
+        picture.pixels[i] = glm::u8vec3(c & 255u, (c >> 8) & 255u, (c >> 16) & 255u);
+    }
+    return io::write_png_rgb(path, picture);
+}
+
+}  // namespace
+
+int run_reconstruct(Args& args) {
+    if (args.flag("--help")) {
+        print_reconstruct_help();
+        return 0;
+    }
+    auto sequence_dir = args.value("--sequence");
+    auto out_path = args.value("--out");
+    auto json_path = args.value("--json");
+    const double voxel = std::atof(args.value("--voxel").value_or("0.004").c_str());
+    const double max_depth = std::atof(args.value("--max-depth").value_or("4").c_str());
+    const int first = args.integer("--first", -1);
+    const int last = args.integer("--last", -1);
+    const int max_blocks = args.integer("--max-blocks", 32768);
+    auto gpu = open_gpu(args, "reconstruct");
+    if (!args.finish("reconstruct")) return 2;
+    if (!sequence_dir || !out_path) {
+        std::fprintf(stderr, "headon reconstruct: --sequence DIR and --out MESH are required\n");
+        print_reconstruct_help();
+        return 2;
+    }
+    const std::filesystem::path mesh_path = *out_path;
+    const std::string ext = mesh_path.extension().string();
+    if (ext != ".ply" && ext != ".glb") {
+        std::fprintf(stderr, "headon reconstruct: --out must end in .ply or .glb, got '%s'\n", out_path->c_str());
+        return 2;
+    }
+    if (!gpu) return 1;
+    auto source = io::open_rgbd_source(*sequence_dir);
+    if (!source) {
+        std::fprintf(stderr, "headon reconstruct: %s\n", source.error().reason.c_str());
+        return 1;
+    }
+    std::vector<int> ids;
+    for (int id : (*source)->frame_ids())
+        if ((first < 0 || id >= first) && (last < 0 || id <= last)) ids.push_back(id);
+    if (ids.empty()) {
+        std::fprintf(stderr, "headon reconstruct: no frames in %s\n", sequence_dir->c_str());
+        return 1;
+    }
+
+    tsdf::ModelTrackerParams params;
+    params.depth.depth_max_m = float(max_depth);
+    params.tsdf.voxel_size_m = float(voxel);
+    params.tsdf.max_blocks = uint32_t(std::max(max_blocks, 0));
+    params.tsdf.depth_min_m = params.depth.depth_min_m;
+    params.tsdf.depth_max_m = params.depth.depth_max_m;
+    auto created = tsdf::ModelTracker::create(*gpu, (*source)->intrinsics(), params, false);
+    if (!created) {
+        std::fprintf(stderr, "headon reconstruct: %s\n", created.error().reason.c_str());
+        return 1;
+    }
+    auto& tracker = **created;
+    std::vector<io::TumPose> poses;
+    double total_ms = 0;
+    for (size_t i = 0; i < ids.size(); ++i) {
+        auto frame = (*source)->load(ids[i], false);
+        if (!frame) {
+            std::fprintf(stderr, "headon reconstruct: %s\n", frame.error().reason.c_str());
+            return 1;
+        }
+        auto step = tracker.track(frame->depth_mm, nullptr);
+        if (!step) {
+            std::fprintf(stderr, "headon reconstruct: frame %d: %s\n", ids[i], step.error().reason.c_str());
+            return 1;
+        }
+        total_ms += step->wall_ms;
+        poses.push_back(io::to_tum_pose(frame->timestamp_s, step->camera_to_world));
+        std::fprintf(stderr, "headon reconstruct: frame %zu/%zu (%d), %.1f ms, %.0f inliers, %u blocks\n", i + 1,
+                     ids.size(), ids[i], step->wall_ms, step->inliers, tracker.counters().blocks);
+    }
+    graph::TransientPool pool(*gpu);
+    const auto extract_start = std::chrono::steady_clock::now();
+    auto extracted = mesh::extract_mesh(*gpu, pool, tracker.volume(), tracker.counters().blocks);
+    if (!extracted) {
+        std::fprintf(stderr, "headon reconstruct: %s\n", extracted.error().reason.c_str());
+        return 1;
+    }
+    const double extract_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - extract_start).count();
+    const io::TriangleMesh& mesh = extracted->mesh;
+    if (mesh.triangles.empty()) {
+        std::fprintf(stderr, "headon reconstruct: the fused volume holds no surface (check --max-depth and the frames)\n");
+        return 1;
+    }
+    auto written = ext == ".ply" ? io::write_ply(mesh_path, mesh) : io::write_glb(mesh_path, mesh);
+    if (!written) {
+        std::fprintf(stderr, "headon reconstruct: %s\n", written.error().reason.c_str());
+        return 1;
+    }
+    std::filesystem::path stem = mesh_path;
+    stem.replace_extension();
+    if (auto ok = io::write_tum_trajectory(stem.string() + ".poses.txt", poses); !ok) {
+        std::fprintf(stderr, "headon reconstruct: %s\n", ok.error().reason.c_str());
+        return 1;
+    }
+    if (auto ok = write_picture(*gpu, pool, mesh, (*source)->intrinsics(), stem.string() + ".png"); !ok) {
+        std::fprintf(stderr, "headon reconstruct: picture: %s\n", ok.error().reason.c_str());
+        return 1;
+    }
+    if (gpu->validation_message_count()) {
+        std::fprintf(stderr, "headon reconstruct: %u validation message(s)\n", gpu->validation_message_count());
+        return 1;
+    }
+    const uint32_t blocks = tracker.counters().blocks;
+    const uint64_t bytes = uint64_t(blocks) * tracker.volume().block_bytes() + tracker.volume().table_bytes();
+    const double ms_per_frame = total_ms / double(ids.size());
+    std::printf("sequence      %s (%zu frames)\n", sequence_dir->c_str(), ids.size());
+    std::printf("mesh          %s: %zu vertices, %zu triangles (extraction %.1f ms)\n", mesh_path.c_str(),
+                mesh.positions.size(), mesh.triangles.size(), extract_ms);
+    std::printf("volume        %u blocks of %u, %.1f MiB in use (%.1f MiB held), voxel %.4f m\n", blocks,
+                params.tsdf.max_blocks, bytes / 1048576.0, tracker.volume().capacity_bytes() / 1048576.0, voxel);
+    std::printf("ms per frame  %.1f (mean wall time: upload, preprocessing, ray cast, ICP, fusion)\n", ms_per_frame);
+    if (json_path) {
+        nlohmann::json out = {{"sequence", *sequence_dir}, {"frames", int(ids.size())},
+                              {"ms_per_frame", ms_per_frame},  {"extract_ms", extract_ms},
+                              {"blocks", blocks},              {"bytes", bytes},
+                              {"vertices", mesh.positions.size()}, {"triangles", mesh.triangles.size()},
+                              {"voxel_m", voxel}};
+        if (auto ok = io::write_file_atomic(*json_path, out.dump(2) + "\n"); !ok) {
+            std::fprintf(stderr, "headon reconstruct: %s\n", ok.error().reason.c_str());
+            return 1;
+        }
+    }
+    return 0;
+}
+
+}  // namespace headon::cli
