@@ -61,8 +61,9 @@ Actor make_actor(uint64_t seed, uint32_t identity_count) {
     actor.eyes.iris = palette({{0.12, 0.06, 0.03}, {0.25, 0.14, 0.06}, {0.28, 0.26, 0.12}, {0.20, 0.30, 0.38},
                                {0.30, 0.42, 0.55}},
                               iris_t * iris_t * (1.0 - 0.7 * tone_t) + 0.0);
-    actor.eyes.iris_radius_deg = look.uniform(31.0, 35.0);
-    actor.eyes.pupil_radius_deg = look.uniform(10.0, 13.0);
+    // On the model's ~17 mm eyeball: an iris of 11–13 mm and a pupil of 4–5 mm across.
+    actor.eyes.iris_radius_deg = look.uniform(19.0, 22.5);
+    actor.eyes.pupil_radius_deg = look.uniform(6.5, 8.5);
 
     Draw body(seed, stream_body);
     actor.body.shoulder_half_width_m = body.uniform(0.19, 0.23);

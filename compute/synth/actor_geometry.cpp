@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "compute/face/blendshape_reference.h"
 
 namespace headon::synth {
@@ -24,7 +26,9 @@ std::vector<const face::FaceRegion*> regions_of(const face::FaceModel& model, Pa
         case Part::mouth: names = {"gums_and_tongue", "teeth"}; break;
         case Part::eye_left: names = {"eyeball_left"}; break;
         case Part::eye_right: names = {"eyeball_right"}; break;
-        case Part::lashes: names = {"eyelashes_left", "eyelashes_right"}; break;
+        // ICT's eyelashes are cards meant for an alpha texture; drawn opaque they read as thick
+        // black eyeliner over half the eye, so the part stays empty (the lid margin is painted).
+        case Part::lashes: break;
     }
     std::vector<const face::FaceRegion*> out;
     for (const char* n : names)
@@ -60,6 +64,9 @@ EyeRig make_eye(const face::FaceModel& model, const PosedFace& face, const char*
     double front = 0;
     for (uint32_t v = r->vertex_begin; v < r->vertex_end; ++v) front = std::max(front, glm::dot(face.rest(v) - eye.centre, eye.axis));
     eye.pupil_rest = eye.centre + eye.axis * front;
+    const glm::dvec3 forward(0.0, 0.0, -1.0), cross = glm::cross(eye.axis, forward);
+    const double angle = std::atan2(glm::length(cross), glm::dot(eye.axis, forward));
+    if (glm::length(cross) > 1e-12) eye.to_forward = glm::dmat3(glm::rotate(glm::dmat4(1.0), angle, glm::normalize(cross)));
     return eye;
 }
 
@@ -109,11 +116,16 @@ BodyMesh make_body(const Actor& actor, const face::FaceModel& model, const Posed
             const double phi = c + 1 == body.columns ? angle(loop[0]) + 2 * M_PI : angle(loop[c]);
             const double s = std::sin(phi), co = std::cos(phi);
             // The shoulder ring: a rounded box; the shoulders' tops lie lower at the sides than the chest's front.
-            const glm::dvec3 shoulder(a * superellipse(s, 2.6), 0.205 + 0.03 * co * co, zc - b * superellipse(co, 2.6));
+            const glm::dvec3 shoulder(a * superellipse(s, 2.6), std::max(p0.y + 0.02, 0.205) + 0.06 * co * co,
+                                      zc - b * superellipse(co, 2.6));
             glm::dvec3 p;
             if (k <= k_shoulder) {
-                const double t = double(k) / k_shoulder;
-                const double h = std::sin(t * M_PI / 2), v = 1 - std::cos(t * M_PI / 2);
+                // Over the shoulders the surface leaves the neck outward, then turns down; over the
+                // chest and back it goes down first: the easing of the two directions swaps with
+                // the side (sin² φ), so the front has no shelf.
+                const double t = double(k) / k_shoulder, side = s * s;
+                const double fast = std::sin(t * M_PI / 2), slow = 1 - std::cos(t * M_PI / 2);
+                const double h = side * fast + (1 - side) * slow, v = side * slow + (1 - side) * fast;
                 p = glm::dvec3(p0.x + (shoulder.x - p0.x) * h, p0.y + (shoulder.y - p0.y) * v, p0.z + (shoulder.z - p0.z) * h);
             } else {
                 const double t = double(k - k_shoulder) / k_torso;

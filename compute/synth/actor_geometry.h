@@ -3,8 +3,9 @@
 // model": metres, x right, y down, z forward, the face looking toward −z), built once per actor:
 //
 // - the ICT head split into parts drawn separately: skin (face, head and neck, mouth and eye
-//   sockets), mouth interior (gums, tongue, teeth), the two eyeballs (posed on their own to gaze),
-//   eyelashes. ICT's transparent overlays (lacrimal fluid, eye blend, eye occlusion) are not drawn;
+//   sockets), mouth interior (gums, tongue, teeth), the two eyeballs (posed on their own to gaze).
+//   ICT's transparent overlays (lacrimal fluid, eye blend, eye occlusion) and its eyelash cards
+//   are not drawn (Part::lashes is empty: opaque, the cards would read as black eyeliner);
 // - atlas UVs per render vertex: ICT lays parts out in UV tiles u ∈ [k, k+1) (face 0, head and
 //   neck 1, gums 2, teeth 3, eyelashes 6; the eyeballs reuse tile 0); each part's texture holds
 //   its tiles side by side (textures.h);
@@ -51,7 +52,10 @@ struct EyeRig {
     glm::dvec3 centre{};      // head frame, rest
     double radius = 0;
     glm::dvec3 pupil_rest{};  // the cornea apex on the rest optical axis
-    glm::dvec3 axis{};        // unit, rest optical axis (≈ −z)
+    glm::dvec3 axis{};        // unit, rest optical axis: ICT's eyes diverge by ~12° from −z
+    // Turns `axis` onto −z about the centre, so that gaze (0, 0) looks straight ahead with both eyes:
+    // eye pose = head · T(centre) · gaze_rotation · to_forward · T(−centre).
+    glm::dmat3 to_forward{1.0};
 };
 
 struct HairShell {

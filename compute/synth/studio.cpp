@@ -200,7 +200,7 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
         for (size_t e = 0; e < 2; ++e) {
             const glm::dvec3 c = geometry.eyes[e].centre;
             frame.eye_poses[e] = frame.bones.head * glm::translate(glm::dmat4(1.0), c) * glm::dmat4(gaze) *
-                                 glm::translate(glm::dmat4(1.0), -c);
+                                 glm::dmat4(geometry.eyes[e].to_forward) * glm::translate(glm::dmat4(1.0), -c);
         }
         if (state.actor) {
             pose_hair(geometry.hair, face, state.expression, frame.bones.head, frame.hair_positions, frame.hair_normals);
@@ -214,6 +214,7 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
             return make_error("synth: frame " + std::to_string(i) + ": " + ok.error().reason);
         report.render_ms += ms_since(t);
         report.gpu_ms += renderer.value()->last_profile().total_ms();
+        for (const auto& pass : renderer.value()->last_profile().passes) report.pass_ms[pass.name] += pass.ms;
 
         t = Clock::now();
         const uint64_t frame_key = hash(o.seed, uint64_t(o.scenario) + 1, i);
@@ -291,6 +292,7 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
         if (auto ok = sheet.write(*o.contact_sheet); !ok) return ok.error();
     report.seconds = ms_since(start) / 1000.0;
     for (double* v : {&report.render_ms, &report.gpu_ms, &report.pose_ms, &report.sensor_ms, &report.write_ms}) *v /= frames;
+    for (auto& [name, ms] : report.pass_ms) ms /= frames;
     return report;
 }
 

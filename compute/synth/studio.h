@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -52,6 +53,7 @@ struct StudioReport {
     double pose_ms = 0;        // per frame: CPU posing of hair, body, ground-truth points
     double sensor_ms = 0;      // per frame: depth and colour noise
     double write_ms = 0;       // per frame: PNG encoding and files, ground truth
+    std::map<std::string, double> pass_ms;  // per frame: each GPU pass (timestamps), mean
 };
 
 uint32_t frame_count(const StudioOptions& options);

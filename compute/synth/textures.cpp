@@ -102,6 +102,7 @@ double polygon_distance(const glm::dvec2& q, const std::vector<glm::dvec2>& poly
 struct FaceFeatures {
     std::vector<glm::dvec2> outer_lip;                 // landmarks 48–59, x–y
     std::array<std::vector<glm::dvec2>, 2> brows;      // 17–21 (right), 22–26 (left)
+    std::array<std::vector<glm::dvec2>, 2> eyes;       // 36–41, 42–47: the lid margins
     std::array<glm::dvec2, 2> cheeks;
     glm::dvec2 nose;
     double front_z = 0;                                // points nearer the camera than this are "the face"
@@ -114,6 +115,8 @@ FaceFeatures face_features(const PosedFace& face) {
     for (int i = 48; i <= 59; ++i) f.outer_lip.push_back(at(i));
     for (int i = 17; i <= 21; ++i) f.brows[0].push_back(at(i));
     for (int i = 22; i <= 26; ++i) f.brows[1].push_back(at(i));
+    for (int i = 36; i <= 41; ++i) f.eyes[0].push_back(at(i));
+    for (int i = 42; i <= 47; ++i) f.eyes[1].push_back(at(i));
     f.cheeks = {0.5 * (at(2) + at(31)) + glm::dvec2(0.0, -0.008), 0.5 * (at(14) + at(35)) + glm::dvec2(0.0, -0.008)};
     f.nose = at(30);
     f.front_z = face.rest(lm[0]).z;  // the jaw's side: nearer points are on the face's front
@@ -189,6 +192,12 @@ ActorTextures paint_textures(const Actor& actor, const ActorGeometry& g, const P
                 const double d = polygon_distance(xy, features.outer_lip);
                 const double lip = 1.0 - smoothstep(-0.0004, 0.0008, d);
                 c = glm::mix(c, actor.skin.lip * (1.0 + 0.05 * value_noise(seed + 3, p * 1500.0)), lip);
+                // The lid margins: a thin dark line where the lashes grow (the upper lid's heavier).
+                for (const auto& eye : features.eyes) {
+                    const double d = std::abs(polygon_distance(xy, eye));
+                    const double upper = xy.y < 0.5 * (eye[1].y + eye[4].y) ? 1.0 : 0.5;
+                    c = glm::mix(c, actor.hair.colour * 0.7, 0.75 * upper * (1.0 - smoothstep(0.0004, 0.0012, d)));
+                }
                 const double brow = front ? brow_density(features, xy, seed + 4) : 0.0;
                 c = glm::mix(c, actor.hair.colour * 1.2, 0.85 * brow);
             }
@@ -254,8 +263,9 @@ ActorTextures paint_textures(const Actor& actor, const ActorGeometry& g, const P
             for (int x = 0; x < w; ++x) {
                 const double u = (x + 0.5) / w, v = (y + 0.5) / h;
                 const double front = std::cos(2 * M_PI * (u - 0.5));  // 1 in front, −1 at the back
-                // The neckline hugs the neck's base: higher at the back, a little lower in front.
-                double collar = body.ring_v[1] + (body.ring_v[3] - body.ring_v[1]) * (0.5 + 0.5 * front) * 0.6;
+                // The clothing starts where the ICT mesh's neck ends (ring 0: low in front, higher at
+                // the sides and back, a natural crew neckline); a V-neck dips in front.
+                double collar = body.ring_v[0] + 0.004;
                 if (actor.body.collar == 1) collar += 0.12 * std::pow(std::max(0.0, front), 12.0);  // V-neck
                 if (actor.body.collar == 2) collar -= 0.01;
                 const glm::dvec3 p(u * 8.0, v * 8.0, 0.0);
