@@ -245,7 +245,9 @@ struct Tracer {
         return f;
     }
 
-    bool evaluate(const glm::dvec3& x, double& value, glm::dvec3& gradient, glm::dvec3& rgb) {
+    // sign_matters: the caller branches on the value's sign (not so at the final hit point, whose
+    // value is ≈ 0 by construction and only feeds the normal).
+    bool evaluate(const glm::dvec3& x, double& value, glm::dvec3& gradient, glm::dvec3& rgb, bool sign_matters = true) {
         const bool valid = trilinear(volume, x, value, gradient, rgb);
         const int faces = near_faces(x, voxel, 0.5);
         for (int i = 0; i < 3; ++i)
@@ -260,7 +262,7 @@ struct Tracer {
                         glm::dot(glm::normalize(g2), glm::normalize(gradient)) < std::cos(1e-4))
                         ambiguous = true;
                 }
-        if (valid && std::abs(value) < k_value_eps) ambiguous = true;
+        if (sign_matters && valid && std::abs(value) < k_value_eps) ambiguous = true;
         return valid;
     }
 };
@@ -317,7 +319,7 @@ RaycastImage raycast(const Volume& volume, const Intrinsics& k, const glm::dmat4
             }
             const double t = ta + (tb - ta) * fa / (fa - fb);
             out.depth[px] = t * ray_camera.z;
-            const bool valid = tracer.evaluate(origin + t * ray, fm, gradient, rgb);
+            const bool valid = tracer.evaluate(origin + t * ray, fm, gradient, rgb, false);
             const glm::dvec3 nc = r * gradient;
             if (valid && glm::length(nc) > 0.0) out.normal[px] = glm::normalize(nc);
             out.gradient_norm[px] = glm::length(gradient);
