@@ -1,14 +1,11 @@
 #include "engine/capture/file_source.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <condition_variable>
-#include <mutex>
-#include <thread>
 #include <variant>
 
 #include "engine/capture/frame_queue.h"
+#include "engine/capture/threaded_source.h"
 #include "engine/io/image_io.h"
 #include "engine/io/image_write.h"
 #include "engine/io/import/importer.h"
@@ -142,74 +139,25 @@ private:
     std::optional<io::WriterFrame> m_pending;
 };
 
-class FileSource final : public CaptureSource {
+class FileSource final : public ThreadedSource {
 public:
     FileSource(SourceInfo info, std::unique_ptr<FrameReader> reader, bool realtime, bool loop, int64_t period_us)
-        : m_info(std::move(info)), m_reader(std::move(reader)), m_realtime(realtime), m_loop(loop), m_period_us(period_us) {}
+        : ThreadedSource(std::move(info)), m_reader(std::move(reader)), m_realtime(realtime), m_loop(loop), m_period_us(period_us) {}
     ~FileSource() override { stop(); }
 
-    const SourceInfo& info() const override { return m_info; }
-
-    Result<void> start(FrameQueue& queue) override {
-        std::lock_guard lock(m_mutex);
-        if (m_thread.joinable()) return make_error(m_info.spec + ": already started");
-        m_queue = &queue;
-        m_stop = false;
-        m_status.state = SourceState::running;
-        m_thread = std::thread([this] { run(); });
-        return {};
-    }
-
-    void stop() override {
-        {
-            std::lock_guard lock(m_mutex);
-            if (!m_thread.joinable()) return;
-            m_stop = true;
-        }
-        m_wake.notify_all();
-        // A push waiting for space in a full queue must be released too.
-        m_queue->close(m_info.spec + ": stopped", false);
-        m_thread.join();
-    }
-
-    SourceStatus status() const override {
-        std::lock_guard lock(m_mutex);
-        return m_status;
-    }
-
 private:
-    // Sleeps until `due_us` (steady clock) unless stopped; false when stopped.
-    bool wait_until(int64_t due_us) {
-        std::unique_lock lock(m_mutex);
-        while (!m_stop) {
-            const int64_t now = steady_now_us();
-            if (now >= due_us) return true;
-            m_wake.wait_for(lock, std::chrono::microseconds(due_us - now));
-        }
-        return false;
-    }
-
-    void finish(SourceState state, const std::string& reason) {
-        {
-            std::lock_guard lock(m_mutex);
-            m_status.state = state;
-            if (state == SourceState::failed) m_status.error = reason;
-        }
-        m_queue->close(reason, state == SourceState::failed);
-    }
-
-    void run() {
+    void run() override {
         int64_t first_ts = 0, start_wall = 0, loop_offset = 0, last_ts = 0;
         bool first = true;
         uint64_t sequence = 0;
         for (;;) {
-            if (std::lock_guard lock(m_mutex); m_stop) return;
+            if (stopping()) return;
             auto next_ts = m_reader->peek();
-            if (!next_ts) return finish(SourceState::failed, m_info.spec + ": " + next_ts.error().reason);
+            if (!next_ts) return finish(SourceState::failed, info().spec + ": " + next_ts.error().reason);
             if (!*next_ts) {
-                if (!m_loop || first) return finish(SourceState::ended, m_info.spec + ": end of file after " +
+                if (!m_loop || first) return finish(SourceState::ended, info().spec + ": end of file after " +
                                                                       std::to_string(sequence) + " frames");
-                if (auto ok = m_reader->restart(); !ok) return finish(SourceState::failed, m_info.spec + ": " + ok.error().reason);
+                if (auto ok = m_reader->restart(); !ok) return finish(SourceState::failed, info().spec + ": " + ok.error().reason);
                 loop_offset += last_ts - first_ts + m_period_us;
                 first = true;
                 continue;
@@ -223,38 +171,32 @@ private:
             if (m_realtime) {
                 // When a camera would have delivered it; reading and decoding happen after that.
                 arrival = start_wall + (ts - first_ts);
-                if (!wait_until(arrival)) return;
+                if (!sleep_until(std::chrono::steady_clock::time_point(std::chrono::microseconds(arrival)))) return;
             }
             auto frame = m_reader->read();
-            if (!frame) return finish(SourceState::failed, m_info.spec + ": " + frame.error().reason);
+            if (!frame) return finish(SourceState::failed, info().spec + ": " + frame.error().reason);
             FileFrame& f = *frame;
             const bool wait = !m_realtime;
             if (!f.color.empty()) {
                 ColorFrame c{.timestamp_us = ts, .arrival_us = arrival, .sequence = sequence, .rgb = std::move(f.color)};
-                if (!m_queue->push_color(std::move(c), wait)) return;
+                if (!queue().push_color(std::move(c), wait)) return;
             }
             if (!f.depth.empty()) {
                 const int64_t dts = f.depth_timestamp_us ? *f.depth_timestamp_us + loop_offset : ts;
                 DepthFrame d{.timestamp_us = dts, .arrival_us = arrival, .sequence = sequence, .depth = std::move(f.depth)};
-                if (!m_queue->push_depth(std::move(d), wait)) return;
+                if (!queue().push_depth(std::move(d), wait)) return;
             }
             ++sequence;
-            std::lock_guard lock(m_mutex);
-            m_status.color_frames += m_info.has_color;
-            m_status.depth_frames += m_info.has_depth;
+            update_status([&](SourceStatus& s) {
+                s.color_frames += info().has_color;
+                s.depth_frames += info().has_depth;
+            });
         }
     }
 
-    SourceInfo m_info;
     std::unique_ptr<FrameReader> m_reader;
     bool m_realtime, m_loop;
     int64_t m_period_us;
-    FrameQueue* m_queue = nullptr;
-    mutable std::mutex m_mutex;
-    std::condition_variable m_wake;
-    bool m_stop = false;
-    SourceStatus m_status;
-    std::thread m_thread;
 };
 
 }  // namespace

@@ -3,13 +3,11 @@
 #include <libfreenect.h>
 
 #include <array>
-#include <condition_variable>
 #include <cstring>
-#include <mutex>
-#include <thread>
 
 #include "engine/capture/frame_queue.h"
 #include "engine/capture/kinect_depth.h"
+#include "engine/capture/threaded_source.h"
 
 namespace headon::capture {
 namespace {
@@ -102,42 +100,13 @@ private:
     bool m_started = false;
 };
 
-class KinectSource final : public CaptureSource {
+class KinectSource final : public ThreadedSource {
 public:
     KinectSource(int index, SourceOpenOptions options, SourceInfo info, bool registered, std::unique_ptr<Connection> connection)
-        : m_index(index), m_options(options), m_info(std::move(info)), m_registered(registered), m_connection(std::move(connection)) {
+        : ThreadedSource(std::move(info), options), m_index(index), m_registered(registered), m_connection(std::move(connection)) {
         m_connection->set_user(this);
     }
     ~KinectSource() override { stop(); }
-
-    const SourceInfo& info() const override { return m_info; }
-
-    Result<void> start(FrameQueue& queue) override {
-        std::lock_guard lock(m_mutex);
-        if (m_thread.joinable()) return make_error(m_info.spec + ": already started");
-        m_queue = &queue;
-        m_stop = false;
-        m_status.state = SourceState::running;
-        m_thread = std::thread([this] { run(); });
-        return {};
-    }
-
-    void stop() override {
-        {
-            std::lock_guard lock(m_mutex);
-            if (!m_thread.joinable()) return;
-            m_stop = true;
-        }
-        m_wake.notify_all();
-        m_thread.join();
-        m_connection.reset();
-        m_queue->close(m_info.spec + ": stopped", false);
-    }
-
-    SourceStatus status() const override {
-        std::lock_guard lock(m_mutex);
-        return m_status;
-    }
 
     static void on_depth(freenect_device* dev, void* data, uint32_t timestamp) {
         static_cast<KinectSource*>(freenect_get_user(dev))->depth(static_cast<const uint16_t*>(data), timestamp);
@@ -147,86 +116,53 @@ public:
     }
 
 private:
+    // libfreenect calls these from inside process(), i.e. on the capture thread.
     void depth(const uint16_t* data, uint32_t timestamp) {
         const int64_t now = steady_now_us();
         DepthFrame f{.timestamp_us = now, .arrival_us = now, .sequence = m_depth_seq++, .device_timestamp = timestamp,
                      .depth = Image<uint16_t>(kWidth, kHeight)};
         if (m_registered) std::memcpy(f.depth.pixels.data(), data, f.depth.size_bytes());
         else for (size_t i = 0; i < f.depth.pixels.size(); ++i) f.depth.pixels[i] = m_raw_to_mm[data[i] & 2047];
-        m_queue->push_depth(std::move(f));
-        m_frame_since_reconnect = true;
-        std::lock_guard lock(m_mutex);
-        ++m_status.depth_frames;
+        queue().push_depth(std::move(f));
+        frame_delivered();
+        update_status([](SourceStatus& s) { ++s.depth_frames; });
     }
     void video(const uint8_t* data, uint32_t timestamp) {
         const int64_t now = steady_now_us();
         ColorFrame f{.timestamp_us = now, .arrival_us = now, .sequence = m_color_seq++, .device_timestamp = timestamp,
                      .rgb = Image<glm::u8vec3>(kWidth, kHeight)};
         std::memcpy(f.rgb.pixels.data(), data, f.rgb.size_bytes());
-        m_queue->push_color(std::move(f));
-        m_frame_since_reconnect = true;
-        std::lock_guard lock(m_mutex);
-        ++m_status.color_frames;
+        queue().push_color(std::move(f));
+        frame_delivered();
+        update_status([](SourceStatus& s) { ++s.color_frames; });
     }
 
-    bool stopping() {
-        std::lock_guard lock(m_mutex);
-        return m_stop;
-    }
-
-    void run() {
-        int attempts = 0;
+    void run() override {
         while (!stopping()) {
             if (m_connection->process() >= 0) continue;
-            if (m_frame_since_reconnect) attempts = 0;
-            m_frame_since_reconnect = false;
-            const std::string why = "libfreenect_process_events failed (USB device gone, or the end of a fakenect recording)";
-            bool reopened = false;
-            std::string last;
-            while (!reopened && attempts < m_options.reconnect_attempts) {
-                ++attempts;
-                {
-                    std::unique_lock lock(m_mutex);
-                    m_status.state = SourceState::reconnecting;
-                    m_status.error = why + "; reconnect attempt " + std::to_string(attempts) + " of " + std::to_string(m_options.reconnect_attempts);
-                    m_wake.wait_for(lock, std::chrono::milliseconds(m_options.reconnect_interval_ms), [&] { return m_stop; });
-                    if (m_stop) return;
-                }
-                m_connection.reset();
-                auto connection = std::make_unique<Connection>();
-                bool registered = false;
-                if (connection->open(m_index, registered, last, this, on_depth, on_video) && registered == m_registered) {
+            // The end of a fakenect recording looks the same; a re-opened recording plays again,
+            // so only a delivered frame (frame_delivered) gives the attempts back.
+            const bool reopened = reconnect(
+                "libfreenect_process_events failed (USB device gone, or the end of a fakenect recording)", [&] {
+                    m_connection.reset();
+                    auto connection = std::make_unique<Connection>();
+                    bool registered = false;
+                    std::string error;
+                    if (!connection->open(m_index, registered, error, this, on_depth, on_video)) return error;
+                    if (registered != m_registered) return std::string("the re-opened device offers another depth mode");
                     m_connection = std::move(connection);
-                    reopened = true;
-                    std::lock_guard lock(m_mutex);
-                    m_status.state = SourceState::running;
-                    m_status.error.clear();
-                    ++m_status.reconnects;
-                }
-            }
-            if (!reopened) {
-                const std::string reason = m_info.spec + ": device disconnected (" + why + "); " +
-                                           std::to_string(m_options.reconnect_attempts) + " reconnect attempts failed" +
-                                           (last.empty() ? "" : " (last: " + last + ")");
-                {
-                    std::lock_guard lock(m_mutex);
-                    m_status.state = SourceState::failed;
-                    m_status.error = reason;
-                }
-                m_queue->close(reason, true);
-                return;
-            }
+                    return std::string();
+                });
+            if (!reopened) return;
         }
     }
 
+    void after_stop() override { m_connection.reset(); }
+
     int m_index;
-    SourceOpenOptions m_options;
-    SourceInfo m_info;
     bool m_registered;
     std::unique_ptr<Connection> m_connection;
-    FrameQueue* m_queue = nullptr;
     uint64_t m_color_seq = 0, m_depth_seq = 0;
-    bool m_frame_since_reconnect = false;  // written and read by the capture thread only
     // kinect_raw_to_mm for every 11-bit value: a tan per pixel would delay the colour callback
     // that follows behind the depth one by milliseconds and spoil the pairing by arrival time.
     std::array<uint16_t, 2048> m_raw_to_mm = [] {
@@ -234,11 +170,6 @@ private:
         for (size_t r = 0; r < t.size(); ++r) t[r] = kinect_raw_to_mm(uint16_t(r));
         return t;
     }();
-    mutable std::mutex m_mutex;
-    std::condition_variable m_wake;
-    bool m_stop = false;
-    SourceStatus m_status;
-    std::thread m_thread;
 };
 
 }  // namespace

@@ -4,9 +4,9 @@
 
 #include <cstring>
 #include <mutex>
-#include <thread>
 
 #include "engine/capture/frame_queue.h"
+#include "engine/capture/threaded_source.h"
 
 namespace headon::capture {
 namespace {
@@ -37,9 +37,9 @@ bool pick_mode(openni::VideoStream& stream, openni::PixelFormat format) {
     return false;
 }
 
-class OpenniSource final : public CaptureSource {
+class OpenniSource final : public ThreadedSource {
 public:
-    explicit OpenniSource(SourceInfo info) : m_info(std::move(info)) {}
+    explicit OpenniSource(SourceInfo info) : ThreadedSource(std::move(info)) {}
     ~OpenniSource() override {
         stop();
         m_color.destroy();
@@ -49,70 +49,46 @@ public:
 
     Result<void> open(const char* uri) {
         if (m_device.open(uri) != openni::STATUS_OK)
-            return make_error(m_info.spec + ": cannot open the device: " + openni::OpenNI::getExtendedError());
+            return make_error(info().spec + ": cannot open the device: " + openni::OpenNI::getExtendedError());
         if (m_color.create(m_device, openni::SENSOR_COLOR) != openni::STATUS_OK || !pick_mode(m_color, openni::PIXEL_FORMAT_RGB888))
-            return make_error(m_info.spec + ": no 640x480 RGB888 colour stream at 30 Hz");
+            return make_error(info().spec + ": no 640x480 RGB888 colour stream at 30 Hz");
         if (m_depth.create(m_device, openni::SENSOR_DEPTH) != openni::STATUS_OK || !pick_mode(m_depth, openni::PIXEL_FORMAT_DEPTH_1_MM))
-            return make_error(m_info.spec + ": no 640x480 1 mm depth stream at 30 Hz");
+            return make_error(info().spec + ": no 640x480 1 mm depth stream at 30 Hz");
         if (m_device.isImageRegistrationModeSupported(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR)) {
             m_registered = m_device.setImageRegistrationMode(openni::IMAGE_REGISTRATION_DEPTH_TO_COLOR) == openni::STATUS_OK;
         }
         m_device.setDepthColorSyncEnabled(true);
-        m_info.depth_registered_to_color = m_registered;
-        if (m_registered) m_info.depth_to_color = glm::dmat4(1.0);
-        m_info.notes = std::string("OpenNI2 RGB888 + DEPTH_1_MM 640x480@30") +
-                       (m_registered ? ", depth registered to colour by the driver" : ", depth not registered") +
-                       "; intrinsics unknown";
+        SourceInfo& described = mutable_info();
+        described.depth_registered_to_color = m_registered;
+        if (m_registered) described.depth_to_color = glm::dmat4(1.0);
+        described.notes = std::string("OpenNI2 RGB888 + DEPTH_1_MM 640x480@30") +
+                          (m_registered ? ", depth registered to colour by the driver" : ", depth not registered") +
+                          "; intrinsics unknown";
         return {};
-    }
-
-    const SourceInfo& info() const override { return m_info; }
-
-    Result<void> start(FrameQueue& queue) override {
-        if (m_thread.joinable()) return make_error(m_info.spec + ": already started");
-        if (m_color.start() != openni::STATUS_OK || m_depth.start() != openni::STATUS_OK)
-            return make_error(m_info.spec + ": cannot start the streams: " + openni::OpenNI::getExtendedError());
-        m_queue = &queue;
-        m_stop = false;
-        {
-            std::lock_guard lock(m_mutex);
-            m_status.state = SourceState::running;
-        }
-        m_thread = std::thread([this] { run(); });
-        return {};
-    }
-
-    void stop() override {
-        if (!m_thread.joinable()) return;
-        m_stop = true;
-        m_thread.join();
-        m_color.stop();
-        m_depth.stop();
-        m_queue->close(m_info.spec + ": stopped", false);
-    }
-
-    SourceStatus status() const override {
-        std::lock_guard lock(m_mutex);
-        return m_status;
     }
 
 private:
-    void run() {
+    Result<void> before_start() override {
+        if (m_color.start() != openni::STATUS_OK || m_depth.start() != openni::STATUS_OK)
+            return make_error(info().spec + ": cannot start the streams: " + openni::OpenNI::getExtendedError());
+        return {};
+    }
+
+    void after_stop() override {
+        m_color.stop();
+        m_depth.stop();
+    }
+
+    void run() override {
         openni::VideoStream* streams[] = {&m_color, &m_depth};
         openni::VideoFrameRef frame;
-        while (!m_stop) {
+        while (!stopping()) {
             int ready = -1;
             const openni::Status s = openni::OpenNI::waitForAnyStream(streams, 2, &ready, 200);
             if (s == openni::STATUS_TIME_OUT) continue;
             if (s != openni::STATUS_OK || streams[ready]->readFrame(&frame) != openni::STATUS_OK) {
-                const std::string reason = m_info.spec + ": device disconnected (" + openni::OpenNI::getExtendedError() + ")";
-                {
-                    std::lock_guard lock(m_mutex);
-                    m_status.state = SourceState::failed;
-                    m_status.error = reason;
-                }
-                m_queue->close(reason, true);
-                return;
+                return finish(SourceState::failed,
+                              info().spec + ": device disconnected (" + openni::OpenNI::getExtendedError() + ")");
             }
             const int64_t now = steady_now_us();
             const int w = frame.getWidth(), h = frame.getHeight();
@@ -121,28 +97,21 @@ private:
                              .rgb = Image<glm::u8vec3>(w, h)};
                 for (int y = 0; y < h; ++y)
                     std::memcpy(&c.rgb.at(0, y), static_cast<const uint8_t*>(frame.getData()) + size_t(y) * size_t(frame.getStrideInBytes()), size_t(w) * 3);
-                m_queue->push_color(std::move(c));
+                queue().push_color(std::move(c));
             } else {
                 DepthFrame d{.timestamp_us = int64_t(frame.getTimestamp()), .arrival_us = now, .sequence = uint64_t(frame.getFrameIndex()),
                              .depth = Image<uint16_t>(w, h)};
                 for (int y = 0; y < h; ++y)
                     std::memcpy(&d.depth.at(0, y), static_cast<const uint8_t*>(frame.getData()) + size_t(y) * size_t(frame.getStrideInBytes()), size_t(w) * 2);
-                m_queue->push_depth(std::move(d));
+                queue().push_depth(std::move(d));
             }
-            std::lock_guard lock(m_mutex);
-            ++(ready == 0 ? m_status.color_frames : m_status.depth_frames);
+            update_status([&](SourceStatus& s) { ++(ready == 0 ? s.color_frames : s.depth_frames); });
         }
     }
 
-    SourceInfo m_info;
     openni::Device m_device;
     openni::VideoStream m_color, m_depth;
     bool m_registered = false;
-    FrameQueue* m_queue = nullptr;
-    std::atomic<bool> m_stop{false};
-    mutable std::mutex m_mutex;
-    SourceStatus m_status;
-    std::thread m_thread;
 };
 
 }  // namespace

@@ -7,13 +7,11 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
-#include <condition_variable>
 #include <cstring>
-#include <mutex>
-#include <thread>
 
 #include "engine/capture/frame_queue.h"
 #include "engine/capture/pixel_decode.h"
+#include "engine/capture/threaded_source.h"
 
 namespace headon::capture {
 namespace {
@@ -245,54 +243,18 @@ private:
     bool m_requested = false, m_streaming = false;
 };
 
-class V4l2Source final : public CaptureSource {
+class V4l2Source final : public ThreadedSource {
 public:
     V4l2Source(V4l2Syscalls& sys, std::string path, Request request, SourceOpenOptions options, SourceInfo info,
                std::unique_ptr<Session> session)
-        : m_sys(sys), m_path(std::move(path)), m_request(request), m_options(options), m_info(std::move(info)),
+        : ThreadedSource(std::move(info), options), m_sys(sys), m_path(std::move(path)), m_request(request),
           m_session(std::move(session)), m_negotiated(m_session->negotiated()) {}
     ~V4l2Source() override { stop(); }
 
-    const SourceInfo& info() const override { return m_info; }
-
-    Result<void> start(FrameQueue& queue) override {
-        std::lock_guard lock(m_mutex);
-        if (m_thread.joinable()) return make_error(m_info.spec + ": already started");
-        if (!m_session) return make_error(m_info.spec + ": the device is closed");
-        m_queue = &queue;
-        m_stop = false;
-        m_status.state = SourceState::running;
-        m_thread = std::thread([this] { run(); });
-        return {};
-    }
-
-    void stop() override {
-        {
-            std::lock_guard lock(m_mutex);
-            if (!m_thread.joinable()) return;
-            m_stop = true;
-        }
-        m_wake.notify_all();
-        m_thread.join();
-        m_session.reset();
-        m_queue->close(m_info.spec + ": stopped", false);
-    }
-
-    SourceStatus status() const override {
-        std::lock_guard lock(m_mutex);
-        return m_status;
-    }
-
 private:
-    bool stopping() {
-        std::lock_guard lock(m_mutex);
-        return m_stop;
-    }
-
-    void set_state(SourceState state, const std::string& error) {
-        std::lock_guard lock(m_mutex);
-        m_status.state = state;
-        m_status.error = error;
+    Result<void> before_start() override {
+        if (!m_session) return make_error(info().spec + ": the device is closed");
+        return {};
     }
 
     // Decodes buffer `d` and hands it to the queue; a frame that does not decode is counted.
@@ -305,81 +267,54 @@ private:
         if (n.fourcc == V4L2_PIX_FMT_Z16) {
             auto depth = decode_z16(bytes, size, w, h, n.stride);
             if ((ok = depth.ok()))
-                m_queue->push_depth(DepthFrame{.timestamp_us = d.timestamp_us, .arrival_us = d.arrival_us,
+                queue().push_depth(DepthFrame{.timestamp_us = d.timestamp_us, .arrival_us = d.arrival_us,
                                                .sequence = d.sequence, .depth = std::move(*depth)});
         } else {
             auto rgb = n.fourcc == V4L2_PIX_FMT_YUYV   ? decode_yuyv(bytes, size, w, h, n.stride)
                        : n.fourcc == V4L2_PIX_FMT_NV12 ? decode_nv12(bytes, size, w, h, n.stride)
                                                        : decode_mjpeg(bytes, size, w, h);
             if ((ok = rgb.ok()))
-                m_queue->push_color(ColorFrame{.timestamp_us = d.timestamp_us, .arrival_us = d.arrival_us,
+                queue().push_color(ColorFrame{.timestamp_us = d.timestamp_us, .arrival_us = d.arrival_us,
                                                .sequence = d.sequence, .rgb = std::move(*rgb)});
         }
-        std::lock_guard lock(m_mutex);
-        if (!ok) ++m_status.device_errors;
-        else if (n.fourcc == V4L2_PIX_FMT_Z16) ++m_status.depth_frames;
-        else ++m_status.color_frames;
+        if (ok) frame_delivered();
+        update_status([&](SourceStatus& s) { ++(!ok ? s.device_errors : n.fourcc == V4L2_PIX_FMT_Z16 ? s.depth_frames : s.color_frames); });
     }
 
-    // After the device went away: re-open up to the configured number of times.
-    bool reconnect(const std::string& why) {
+    // After the device went away: re-open it with the format negotiated at first.
+    bool reconnect_device(const std::string& why) {
         m_session.reset();
-        std::string last = why;
-        for (int attempt = 1; attempt <= m_options.reconnect_attempts; ++attempt) {
-            set_state(SourceState::reconnecting, why + "; reconnect attempt " + std::to_string(attempt) + " of " +
-                                                     std::to_string(m_options.reconnect_attempts));
-            {
-                std::unique_lock lock(m_mutex);
-                m_wake.wait_for(lock, std::chrono::milliseconds(m_options.reconnect_interval_ms), [&] { return m_stop; });
-                if (m_stop) return false;
-            }
-            auto session = std::make_unique<Session>(m_sys, m_info.spec);
+        return reconnect(why, [&] {
+            auto session = std::make_unique<Session>(m_sys, info().spec);
             SessionError err;
-            if (session->open(m_path, m_request, &m_negotiated, err)) {
-                m_session = std::move(session);
-                std::lock_guard lock(m_mutex);
-                m_status.state = SourceState::running;
-                m_status.error.clear();
-                ++m_status.reconnects;
-                return true;
-            }
-            last = err.reason;
-        }
-        const std::string reason = m_info.spec + ": device disconnected (" + why + "); " +
-                                   std::to_string(m_options.reconnect_attempts) + " reconnect attempts failed (last: " + last + ")";
-        set_state(SourceState::failed, reason);
-        m_queue->close(reason, true);
-        return false;
+            if (!session->open(m_path, m_request, &m_negotiated, err)) return err.reason;
+            m_session = std::move(session);
+            return std::string();
+        });
     }
 
-    void run() {
+    void run() override {
         while (!stopping()) {
             Session::Dequeued d;
             SessionError err;
             const int r = m_session->next(100, d, err);
             if (r == 0) continue;
             if (r < 0) {
-                if (!reconnect(err.reason)) return;
+                if (!reconnect_device(err.reason)) return;
                 continue;
             }
             deliver(d);
-            if (!m_session->queue(d.index, err) && !reconnect(err.reason)) return;
+            if (!m_session->queue(d.index, err) && !reconnect_device(err.reason)) return;
         }
     }
+
+    void after_stop() override { m_session.reset(); }
 
     V4l2Syscalls& m_sys;
     std::string m_path;
     Request m_request;
-    SourceOpenOptions m_options;
-    SourceInfo m_info;
     std::unique_ptr<Session> m_session;
     Negotiated m_negotiated;
-    FrameQueue* m_queue = nullptr;
-    mutable std::mutex m_mutex;
-    std::condition_variable m_wake;
-    bool m_stop = false;
-    SourceStatus m_status;
-    std::thread m_thread;
 };
 
 }  // namespace
