@@ -123,18 +123,18 @@ private:
                      .depth = Image<uint16_t>(kWidth, kHeight)};
         if (m_registered) std::memcpy(f.depth.pixels.data(), data, f.depth.size_bytes());
         else for (size_t i = 0; i < f.depth.pixels.size(); ++i) f.depth.pixels[i] = m_raw_to_mm[data[i] & 2047];
-        queue().push_depth(std::move(f));
         frame_delivered();
-        update_status([](SourceStatus& s) { ++s.depth_frames; });
+        update_status([](SourceStatus& s) { ++s.depth_frames; });  // before the push: see deliver in v4l2_source
+        queue().push_depth(std::move(f));
     }
     void video(const uint8_t* data, uint32_t timestamp) {
         const int64_t now = steady_now_us();
         ColorFrame f{.timestamp_us = now, .arrival_us = now, .sequence = m_color_seq++, .device_timestamp = timestamp,
                      .rgb = Image<glm::u8vec3>(kWidth, kHeight)};
         std::memcpy(f.rgb.pixels.data(), data, f.rgb.size_bytes());
-        queue().push_color(std::move(f));
         frame_delivered();
         update_status([](SourceStatus& s) { ++s.color_frames; });
+        queue().push_color(std::move(f));
     }
 
     void run() override {

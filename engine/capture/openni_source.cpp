@@ -92,6 +92,7 @@ private:
             }
             const int64_t now = steady_now_us();
             const int w = frame.getWidth(), h = frame.getHeight();
+            update_status([&](SourceStatus& s) { ++(ready == 0 ? s.color_frames : s.depth_frames); });  // before the push
             if (ready == 0) {
                 ColorFrame c{.timestamp_us = int64_t(frame.getTimestamp()), .arrival_us = now, .sequence = uint64_t(frame.getFrameIndex()),
                              .rgb = Image<glm::u8vec3>(w, h)};
@@ -105,7 +106,6 @@ private:
                     std::memcpy(&d.depth.at(0, y), static_cast<const uint8_t*>(frame.getData()) + size_t(y) * size_t(frame.getStrideInBytes()), size_t(w) * 2);
                 queue().push_depth(std::move(d));
             }
-            update_status([&](SourceStatus& s) { ++(ready == 0 ? s.color_frames : s.depth_frames); });
         }
     }
 

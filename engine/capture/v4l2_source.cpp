@@ -257,28 +257,32 @@ private:
         return {};
     }
 
-    // Decodes buffer `d` and hands it to the queue; a frame that does not decode is counted.
+    // Decodes buffer `d` and hands it to the queue; a frame that does not decode is counted. The
+    // counters go up before the push, so a consumer that has popped a frame sees it counted.
     void deliver(const Session::Dequeued& d) {
         const uint8_t* bytes = m_session->data(d.index);
         const size_t size = std::min<size_t>(d.bytesused, m_session->length(d.index));
         const Negotiated& n = m_negotiated;
         const int w = int(n.width), h = int(n.height);
-        bool ok = true;
-        if (n.fourcc == V4L2_PIX_FMT_Z16) {
+        const bool is_depth = n.fourcc == V4L2_PIX_FMT_Z16;
+        auto count = [&](bool ok) {
+            if (ok) frame_delivered();
+            update_status([&](SourceStatus& s) { ++(!ok ? s.device_errors : is_depth ? s.depth_frames : s.color_frames); });
+            return ok;
+        };
+        if (is_depth) {
             auto depth = decode_z16(bytes, size, w, h, n.stride);
-            if ((ok = depth.ok()))
+            if (count(depth.ok()))
                 queue().push_depth(DepthFrame{.timestamp_us = d.timestamp_us, .arrival_us = d.arrival_us,
-                                               .sequence = d.sequence, .depth = std::move(*depth)});
+                                              .sequence = d.sequence, .depth = std::move(*depth)});
         } else {
             auto rgb = n.fourcc == V4L2_PIX_FMT_YUYV   ? decode_yuyv(bytes, size, w, h, n.stride)
                        : n.fourcc == V4L2_PIX_FMT_NV12 ? decode_nv12(bytes, size, w, h, n.stride)
                                                        : decode_mjpeg(bytes, size, w, h);
-            if ((ok = rgb.ok()))
+            if (count(rgb.ok()))
                 queue().push_color(ColorFrame{.timestamp_us = d.timestamp_us, .arrival_us = d.arrival_us,
-                                               .sequence = d.sequence, .rgb = std::move(*rgb)});
+                                              .sequence = d.sequence, .rgb = std::move(*rgb)});
         }
-        if (ok) frame_delivered();
-        update_status([&](SourceStatus& s) { ++(!ok ? s.device_errors : n.fourcc == V4L2_PIX_FMT_Z16 ? s.depth_frames : s.color_frames); });
     }
 
     // After the device went away: re-open it with the format negotiated at first.
