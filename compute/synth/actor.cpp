@@ -85,6 +85,7 @@ Actor make_actor(uint64_t seed, uint32_t identity_count) {
                                     bg.uniform());
     actor.background.accent = actor.background.wall * bg.uniform(0.6, 0.85);
     actor.background.pattern = int(bg.uniform() * 3.0);
+    actor.background.picture_u = bg.uniform() < 0.5 ? bg.uniform(0.12, 0.25) : bg.uniform(0.75, 0.88);
 
     // Lighting: a key light from above and to one side in front of the actor, a dimmer fill from
     // the other side, and ambient, all in the camera frame (y down, the actor looks toward −z).
@@ -119,7 +120,7 @@ nlohmann::json actor_json(const Actor& a) {
                   {"collar", a.body.collar == 0 ? "crew" : a.body.collar == 1 ? "v-neck" : "band"},
                   {"stripe_period_m", a.body.stripe_period_m}}},
         {"background", {{"distance_m", a.background.distance_m}, {"wall", vec(a.background.wall)},
-                        {"accent", vec(a.background.accent)},
+                        {"accent", vec(a.background.accent)}, {"picture_u", a.background.picture_u},
                         {"pattern", a.background.pattern == 0 ? "plain" : a.background.pattern == 1 ? "panels" : "tiles"}}},
         {"lighting", {{"model", "colour = albedo * sum_b sh[b] * Y_b(n): 9 real SH basis functions (order Y00, Y1-1, Y10, "
                                 "Y11, Y2-2, Y2-1, Y20, Y21, Y22), n the camera-space unit normal (OpenCV axes), linear RGB"},

@@ -53,6 +53,7 @@ struct BackgroundParams {
     double distance_m = 0;             // camera to the wall plane
     glm::dvec3 wall, accent;           // two paint colours
     int pattern = 0;                   // 0: plain with a gradient, 1: vertical panels, 2: tiles
+    double picture_u = 0;              // a framed picture's centre across the wall (0…1)
 };
 
 struct Actor {

@@ -9,7 +9,13 @@
 
 #include "engine/io/atomic_file.h"
 
+#include <cmath>
+
 namespace headon::synth {
+
+namespace {
+constexpr int k_tile_width = 256;  // 0.4 of 640: four frames in 1024 px, the PNG under ~300 KB
+}
 
 ContactSheet::ContactSheet(uint32_t frame_count, uint32_t columns, std::string title) : m_title(std::move(title)) {
     const uint32_t n = std::min(frame_count, std::max(1u, columns));
@@ -25,9 +31,10 @@ void ContactSheet::add(uint32_t frame, double time_s, const Image<glm::u8vec3>& 
     cv::Mat bgr;
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
     cv::Mat small;
-    cv::resize(bgr, small, cv::Size(colour.width / 2, colour.height / 2), 0, 0, cv::INTER_AREA);
-    for (const auto& p : landmarks) cv::circle(small, cv::Point2d(p.x / 2 - 0.5, p.y / 2 - 0.5), 1, cv::Scalar(60, 220, 60), cv::FILLED);
-    for (const auto& p : pupils) cv::circle(small, cv::Point2d(p.x / 2 - 0.5, p.y / 2 - 0.5), 1, cv::Scalar(40, 40, 240), cv::FILLED);
+    const double scale = double(k_tile_width) / colour.width;
+    cv::resize(bgr, small, cv::Size(k_tile_width, int(std::lround(colour.height * scale))), 0, 0, cv::INTER_AREA);
+    // 7 bits per channel: the lowest bit is mostly sensor noise, and dropping it halves the PNG.
+    small &= cv::Scalar(0xfe, 0xfe, 0xfe);
     char label[64];
     std::snprintf(label, sizeof(label), "frame %u  %.2f s", frame, time_s);
     cv::putText(small, label, cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
@@ -35,12 +42,16 @@ void ContactSheet::add(uint32_t frame, double time_s, const Image<glm::u8vec3>& 
     const cv::Mat depth(depth_mm.height, depth_mm.width, CV_16UC1, const_cast<uint16_t*>(depth_mm.pixels.data()));
     cv::Mat scaled(depth.size(), CV_8UC1), valid = depth > 0;
     depth.convertTo(scaled, CV_8UC1, 255.0 / 2100.0, -400.0 * 255.0 / 2100.0);  // 0.4 m → 0, 2.5 m → 255
+    scaled = (scaled / 4) * 4;  // 64 levels (8 mm bands at the actor): keeps the sheet's PNG small
     cv::Mat false_colour;
     cv::applyColorMap(scaled, false_colour, cv::COLORMAP_TURBO);
     false_colour.setTo(cv::Scalar(0, 0, 0), ~valid);
     cv::Mat depth_small;
     cv::resize(false_colour, depth_small, small.size(), 0, 0, cv::INTER_NEAREST);
-    cv::putText(depth_small, "depth 0.4-2.5 m", cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1,
+    // The ground-truth points on the depth tile, so the colour tile shows the portrait as written.
+    for (const auto& p : landmarks) cv::circle(depth_small, cv::Point2d(p.x * scale - 0.5, p.y * scale - 0.5), 1, cv::Scalar(255, 255, 255), cv::FILLED);
+    for (const auto& p : pupils) cv::circle(depth_small, cv::Point2d(p.x * scale - 0.5, p.y * scale - 0.5), 1, cv::Scalar(40, 40, 240), cv::FILLED);
+    cv::putText(depth_small, "depth 0.4-2.5 m, landmarks", cv::Point(6, 16), cv::FONT_HERSHEY_SIMPLEX, 0.42, cv::Scalar(255, 255, 255), 1,
                 cv::LINE_AA);
     m_tile_w = small.cols, m_tile_h = small.rows;
     Tile tile{frame, std::vector<uint8_t>(small.data, small.data + small.total() * 3),

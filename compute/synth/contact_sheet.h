@@ -1,8 +1,8 @@
 #pragma once
 // A contact sheet of a synthetic sequence (docs/synthetic.md): a few frames spread over the
-// sequence, each as the sensor's colour image with the ground-truth 68 landmarks (green) and
-// pupils (red) drawn on it, above its depth image (false colour, 0.4–2.5 m; holes black), at half
-// resolution, with the frame number and time. Written by `headon synth --contact-sheet FILE.png`.
+// sequence, each as the sensor's colour image above its depth image (false colour, 0.4–2.5 m;
+// holes black) with the ground-truth 68 landmarks (white) and pupils (red) drawn on the depth, at
+// 0.4 scale (256 px wide tiles), with the frame number and time. Written by `headon synth --contact-sheet FILE.png`.
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -29,7 +29,7 @@ public:
 private:
     struct Tile {
         uint32_t frame;
-        std::vector<uint8_t> colour_bgr, depth_bgr;  // half-size tiles, OpenCV BGR
+        std::vector<uint8_t> colour_bgr, depth_bgr;  // tiles, OpenCV BGR
     };
     std::vector<uint32_t> m_frames;
     std::vector<Tile> m_tiles;

@@ -285,6 +285,7 @@ ActorTextures paint_textures(const Actor& actor, const ActorGeometry& g, const P
         const int w = 512 / s, h = 384 / s;
         out.background = Image<glm::u8vec4>(w, h);
         const BackgroundParams& bg = actor.background;
+        const double picture_u = bg.picture_u;
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
                 const double u = (x + 0.5) / w, v = (y + 0.5) / h;
@@ -292,7 +293,7 @@ ActorTextures paint_textures(const Actor& actor, const ActorGeometry& g, const P
                 if (bg.pattern == 1 && std::fmod(u * 7.0, 1.0) < 0.06) c = bg.accent;
                 if (bg.pattern == 2 && (std::fmod(u * 10.0, 1.0) < 0.03 || std::fmod(v * 7.5, 1.0) < 0.04)) c = bg.accent;
                 // A framed picture on the wall, off to one side.
-                const double fx = (u - 0.78) / 0.1, fy = (v - 0.3) / 0.12;
+                const double fx = (u - picture_u) / 0.1, fy = (v - 0.3) / 0.12;
                 if (std::abs(fx) < 1 && std::abs(fy) < 1)
                     c = std::max(std::abs(fx), std::abs(fy)) > 0.85 ? glm::dvec3(0.15, 0.1, 0.06)
                                                                    : glm::dvec3(0.25 + 0.2 * v, 0.35, 0.45 - 0.2 * u);
