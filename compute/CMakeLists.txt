@@ -2,3 +2,4 @@
 file(GLOB_RECURSE HEADON_COMPUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(headon_compute STATIC ${HEADON_COMPUTE_SOURCES})
 target_link_libraries(headon_compute PUBLIC headon_engine headon_shaders)
+target_link_libraries(headon_compute PRIVATE OpenMeshCore)  # compute/mesh cleanup

@@ -1,5 +1,5 @@
 // `headon reconstruct --sequence DIR --out MESH [--voxel 0.004] [--json FILE] [--max-depth M]
-//                     [--first N] [--last M] [--max-blocks N]`
+//                     [--first N] [--last M] [--max-blocks N] [--background DIR] [--groundtruth]`
 // Fuses an RGB-D sequence into a TSDF with frame-to-model tracking (compute/tsdf/model_tracker.h),
 // extracts the surface by marching cubes on the GPU and writes: MESH (.ply or .glb, metres, in the
 // first frame's camera), MESH's stem + ".poses.txt" (per-frame camera-to-first-camera poses, TUM
@@ -13,8 +13,10 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/reconstruct_eval.h"
 #include "compute/common/gpu_run.h"
 #include "compute/mesh/marching_cubes.h"
+#include "compute/mesh/mesh_cleanup.h"
 #include "compute/raster/raster_conformance.h"
 #include "compute/raster/raster_passes.h"
 #include "compute/tsdf/model_tracker.h"
@@ -38,6 +40,13 @@ void print_reconstruct_help() {
         "  --max-depth M         depth cut in metres: farther samples are ignored (foreground; default 4)\n"
         "  --first N --last M    frame ids to use (default: all)\n"
         "  --max-blocks N        TSDF capacity in 8³-voxel blocks (default and most 32768)\n"
+        "  --background DIR      foreground by background subtraction: a sequence of the empty scene\n"
+        "                        (its first frame); samples within --background-margin of it are dropped\n"
+        "  --background-margin M metres in front of the background still counted as background (default 0.1)\n"
+        "  --min-component N     drop connected components of fewer triangles (default 500; 0 keeps all)\n"
+        "  --fill-holes N        close boundary loops of at most N edges (default 0: none)\n"
+        "  --groundtruth         evaluate against the sequence's synthetic ground truth (docs/reconstruction.md):\n"
+        "                        surface error (mm) and per-frame pose error, printed and in --json\n"
         "  --json FILE           write frames, ms_per_frame, blocks, bytes, vertices, triangles\n"
         "  --device D --validation");
 }
@@ -81,6 +90,12 @@ int run_reconstruct(Args& args) {
     const int first = args.integer("--first", -1);
     const int last = args.integer("--last", -1);
     const int max_blocks = args.integer("--max-blocks", 32768);
+    auto background_dir = args.value("--background");
+    const double background_margin = std::atof(args.value("--background-margin").value_or("0.1").c_str());
+    const bool groundtruth = args.flag("--groundtruth");
+    mesh::MeshCleanupParams cleanup;
+    cleanup.min_component_triangles = uint32_t(std::max(args.integer("--min-component", 500), 0));
+    cleanup.max_hole_edges = uint32_t(std::max(args.integer("--fill-holes", 0), 0));
     auto gpu = open_gpu(args, "reconstruct");
     if (!args.finish("reconstruct")) return 2;
     if (!sequence_dir || !out_path) {
@@ -92,6 +107,10 @@ int run_reconstruct(Args& args) {
     const std::string ext = mesh_path.extension().string();
     if (ext != ".ply" && ext != ".glb") {
         std::fprintf(stderr, "headon reconstruct: --out must end in .ply or .glb, got '%s'\n", out_path->c_str());
+        return 2;
+    }
+    if (const auto parent = mesh_path.parent_path(); !parent.empty() && !std::filesystem::is_directory(parent)) {
+        std::fprintf(stderr, "headon reconstruct: --out: the folder '%s' does not exist\n", parent.c_str());
         return 2;
     }
     if (!gpu) return 1;
@@ -108,6 +127,33 @@ int run_reconstruct(Args& args) {
         return 1;
     }
 
+    // The empty scene's depth: samples at or behind it (less the margin) are background.
+    Image<uint16_t> background;
+    if (background_dir) {
+        auto bg_source = io::open_rgbd_source(*background_dir);
+        if (!bg_source) {
+            std::fprintf(stderr, "headon reconstruct: --background: %s\n", bg_source.error().reason.c_str());
+            return 1;
+        }
+        if ((*bg_source)->frame_ids().empty()) {
+            std::fprintf(stderr, "headon reconstruct: --background: no frames in %s\n", background_dir->c_str());
+            return 1;
+        }
+        auto bg = (*bg_source)->load((*bg_source)->frame_ids().front(), false);
+        if (!bg) {
+            std::fprintf(stderr, "headon reconstruct: --background: %s\n", bg.error().reason.c_str());
+            return 1;
+        }
+        if (bg->depth_mm.width != (*source)->intrinsics().width || bg->depth_mm.height != (*source)->intrinsics().height) {
+            std::fprintf(stderr, "headon reconstruct: --background: %s has %d×%d depth, the sequence %d×%d\n",
+                         background_dir->c_str(), bg->depth_mm.width, bg->depth_mm.height,
+                         (*source)->intrinsics().width, (*source)->intrinsics().height);
+            return 1;
+        }
+        background = std::move(bg->depth_mm);
+    }
+    const int margin_mm = int(std::lround(background_margin * 1000.0));
+
     tsdf::ModelTrackerParams params;
     params.depth.depth_max_m = float(max_depth);
     params.tsdf.voxel_size_m = float(voxel);
@@ -121,6 +167,7 @@ int run_reconstruct(Args& args) {
     }
     auto& tracker = **created;
     std::vector<io::TumPose> poses;
+    std::vector<glm::dmat4> camera_to_first;
     double total_ms = 0;
     for (size_t i = 0; i < ids.size(); ++i) {
         auto frame = (*source)->load(ids[i], false);
@@ -128,6 +175,10 @@ int run_reconstruct(Args& args) {
             std::fprintf(stderr, "headon reconstruct: %s\n", frame.error().reason.c_str());
             return 1;
         }
+        if (!background.pixels.empty())
+            for (size_t p = 0; p < frame->depth_mm.pixels.size(); ++p)
+                if (background.pixels[p] && int(frame->depth_mm.pixels[p]) >= int(background.pixels[p]) - margin_mm)
+                    frame->depth_mm.pixels[p] = 0;
         auto step = tracker.track(frame->depth_mm, nullptr);
         if (!step) {
             std::fprintf(stderr, "headon reconstruct: frame %d: %s\n", ids[i], step.error().reason.c_str());
@@ -135,6 +186,7 @@ int run_reconstruct(Args& args) {
         }
         total_ms += step->wall_ms;
         poses.push_back(io::to_tum_pose(frame->timestamp_s, step->camera_to_world));
+        camera_to_first.push_back(step->camera_to_world);
         std::fprintf(stderr, "headon reconstruct: frame %zu/%zu (%d), %.1f ms, %.0f inliers, %u blocks\n", i + 1,
                      ids.size(), ids[i], step->wall_ms, step->inliers, tracker.counters().blocks);
     }
@@ -147,7 +199,13 @@ int run_reconstruct(Args& args) {
     }
     const double extract_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - extract_start).count();
-    const io::TriangleMesh& mesh = extracted->mesh;
+    io::TriangleMesh& mesh = extracted->mesh;
+    const size_t raw_triangles = mesh.triangles.size();
+    auto cleaned = mesh::cleanup_mesh(mesh, cleanup);
+    if (!cleaned) {
+        std::fprintf(stderr, "headon reconstruct: cleanup: %s\n", cleaned.error().reason.c_str());
+        return 1;
+    }
     if (mesh.triangles.empty()) {
         std::fprintf(stderr, "headon reconstruct: the fused volume holds no surface (check --max-depth and the frames)\n");
         return 1;
@@ -174,18 +232,49 @@ int run_reconstruct(Args& args) {
     const uint32_t blocks = tracker.counters().blocks;
     const uint64_t bytes = uint64_t(blocks) * tracker.volume().block_bytes() + tracker.volume().table_bytes();
     const double ms_per_frame = total_ms / double(ids.size());
+    nlohmann::json evaluation;
+    if (groundtruth) {
+        std::fprintf(stderr, "headon reconstruct: evaluating against the ground truth\n");
+        auto eval = evaluate_reconstruction(*gpu, pool, {.sequence_dir = *sequence_dir, .source = source->get(),
+                                                         .ids = ids, .camera_to_first = camera_to_first,
+                                                         .mesh = &mesh, .max_depth_m = max_depth});
+        if (!eval) {
+            std::fprintf(stderr, "headon reconstruct: %s\n", eval.error().reason.c_str());
+            return 1;
+        }
+        evaluation = std::move(*eval);
+    }
     std::printf("sequence      %s (%zu frames)\n", sequence_dir->c_str(), ids.size());
     std::printf("mesh          %s: %zu vertices, %zu triangles (extraction %.1f ms)\n", mesh_path.c_str(),
                 mesh.positions.size(), mesh.triangles.size(), extract_ms);
+    std::printf("cleanup       %zu → %zu triangles: %u of %u components dropped (%u triangles, %u non-manifold), %u holes filled\n",
+                raw_triangles, mesh.triangles.size(), cleaned->components_dropped, cleaned->components,
+                cleaned->triangles_dropped, cleaned->non_manifold, cleaned->holes_filled);
     std::printf("volume        %u blocks of %u, %.1f MiB in use (%.1f MiB held), voxel %.4f m\n", blocks,
                 params.tsdf.max_blocks, bytes / 1048576.0, tracker.volume().capacity_bytes() / 1048576.0, voxel);
     std::printf("ms per frame  %.1f (mean wall time: upload, preprocessing, ray cast, ICP, fusion)\n", ms_per_frame);
+    if (!evaluation.is_null()) {
+        std::printf("surface       reconstruction → truth: mean %.2f mm, p95 %.2f mm, max %.1f mm (%zu vertices)\n",
+                    evaluation["surface_mean_mm"].get<double>(), evaluation["surface_p95_mm"].get<double>(),
+                    evaluation["surface_max_mm"].get<double>(), evaluation["surface_vertices"].get<size_t>());
+        std::printf("completeness  truth seen → reconstruction: mean %.2f mm, p95 %.2f mm (%zu of %zu vertices)\n",
+                    evaluation["completeness_mean_mm"].get<double>(), evaluation["completeness_p95_mm"].get<double>(),
+                    evaluation["groundtruth_vertices_seen"].get<size_t>(), evaluation["groundtruth_vertices"].get<size_t>());
+        std::printf("pose error    median %.3f deg, %.2f mm at the camera, %.2f mm at the torso joint (max %.3f deg, %.2f mm)\n",
+                    evaluation["pose_rot_median_deg"].get<double>(), evaluation["pose_trans_median_mm"].get<double>(),
+                    evaluation["pose_actor_median_mm"].get<double>(), evaluation["pose_rot_max_deg"].get<double>(),
+                    evaluation["pose_trans_max_mm"].get<double>());
+    }
     if (json_path) {
         nlohmann::json out = {{"sequence", *sequence_dir}, {"frames", int(ids.size())},
                               {"ms_per_frame", ms_per_frame},  {"extract_ms", extract_ms},
                               {"blocks", blocks},              {"bytes", bytes},
                               {"vertices", mesh.positions.size()}, {"triangles", mesh.triangles.size()},
-                              {"voxel_m", voxel}};
+                              {"voxel_m", voxel},
+                              {"raw_triangles", raw_triangles},
+                              {"components_dropped", cleaned->components_dropped},
+                              {"holes_filled", cleaned->holes_filled}};
+        if (!evaluation.is_null()) out.update(evaluation);
         if (auto ok = io::write_file_atomic(*json_path, out.dump(2) + "\n"); !ok) {
             std::fprintf(stderr, "headon reconstruct: %s\n", ok.error().reason.c_str());
             return 1;
