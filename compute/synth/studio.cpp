@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <unordered_map>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -192,6 +193,8 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
     RenderedFrame rendered;
     FrameGeometry frame;
     std::vector<uint8_t> mask(size_t(k.width) * k.height);
+    std::future<Result<void>> files;  // the previous frame's file writing
+    auto wait_for_files = [&]() -> Result<void> { return files.valid() ? files.get() : Result<void>{}; };
     for (uint32_t i = 0; i < frames; ++i) {
         const FrameState state = animate(o.scenario, o.seed, i, frames, o.fps, expression_names, geometry.skeleton);
         auto t = Clock::now();
@@ -220,16 +223,20 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
         const uint64_t frame_key = hash(o.seed, uint64_t(o.scenario) + 1, i);
         io::WriterFrame out;
         out.timestamp_us = int64_t(std::llround(double(i) * 1e6 / o.fps));
-        Image<glm::u8vec3> colour = sense_colour(o.sensor, rendered.colour, k.width, k.height, frame_key);
+        // Colour and depth noise side by side (each value is a hash of its key, so threads change nothing).
+        auto colour_job = std::async(std::launch::async, [&] {
+            return sense_colour(o.sensor, rendered.colour, k.width, k.height, frame_key);
+        });
         Image<uint16_t> depth = sense_depth(o.sensor, rendered.depth, rendered.normal, frame_key);
+        Image<glm::u8vec3> colour = colour_job.get();
         report.sensor_ms += ms_since(t);
 
-        t = Clock::now();
         for (size_t p = 0; p < mask.size(); ++p)
             mask[p] = renderer.value()->is_actor(rendered.triangle[p]) ? 255 : 0;
         const std::string stem = frame_name(i);
         const std::string mask_file = "groundtruth/masks/" + stem + "_foreground.png";
-        if (auto ok = write_mask(partial / mask_file, mask, k.width, k.height); !ok) return ok.error();
+        std::optional<io::TriangleMesh> mesh;
+        std::string mesh_file;
 
         io::FrameGroundTruth& gt = out.groundtruth;
         gt.camera_to_world = glm::dmat4(1.0);
@@ -274,19 +281,30 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
             gt.extra["pupils_3d"] = p3;
             gt.extra["pupils_2d"] = p2;
             if (want_mesh) {
-                const std::string mesh_file = "groundtruth/meshes/" + stem + ".ply";
-                if (auto ok = io::write_ply(partial / mesh_file, actor_mesh(geometry, textures, rendered, frame)); !ok)
-                    return ok.error();
+                mesh_file = "groundtruth/meshes/" + stem + ".ply";
+                mesh = actor_mesh(geometry, textures, rendered, frame);
                 gt.extra["mesh"] = mesh_file;
             }
         }
         if (o.contact_sheet && sheet.wants(i)) sheet.add(i, double(i) / o.fps, colour, depth, landmarks_2d, pupils_2d);
         out.color = std::move(colour);
         out.depth = std::move(depth);
-        if (auto ok = writer->add_frame(std::move(out)); !ok) return ok.error();
-        report.write_ms += ms_since(t);
+        // The files of frame i are encoded and written while frame i + 1 renders: one job at a
+        // time, in frame order (the writer and OpenMesh's IO are not for concurrent use).
+        if (auto ok = wait_for_files(); !ok) return ok.error();
+        files = std::async(std::launch::async, [&, out = std::move(out), mask = mask, mask_file, mesh = std::move(mesh),
+                                                mesh_file]() mutable -> Result<void> {
+            const auto begin = Clock::now();
+            if (auto ok = write_mask(partial / mask_file, mask, k.width, k.height); !ok) return ok.error();
+            if (mesh)
+                if (auto ok = io::write_ply(partial / mesh_file, *mesh); !ok) return ok.error();
+            if (auto ok = writer->add_frame(std::move(out)); !ok) return ok.error();
+            report.write_ms += ms_since(begin);
+            return {};
+        });
         if (o.progress) o.progress(i + 1, frames);
     }
+    if (auto ok = wait_for_files(); !ok) return ok.error();
     if (auto ok = writer->finish(); !ok) return ok.error();
     if (o.contact_sheet)
         if (auto ok = sheet.write(*o.contact_sheet); !ok) return ok.error();

@@ -52,7 +52,7 @@ struct StudioReport {
     double gpu_ms = 0;         // per frame: sum of the graph's pass timestamps, mean
     double pose_ms = 0;        // per frame: CPU posing of hair, body, ground-truth points
     double sensor_ms = 0;      // per frame: depth and colour noise
-    double write_ms = 0;       // per frame: PNG encoding and files, ground truth
+    double write_ms = 0;       // per frame: PNG encoding and files (overlapped with the next frame's rendering)
     std::map<std::string, double> pass_ms;  // per frame: each GPU pass (timestamps), mean
 };
 
