@@ -23,3 +23,29 @@ headon_e2e(reconstruct_biwi
 set_tests_properties(e2e.reconstruct_biwi PROPERTIES FIXTURES_REQUIRED biwi_sequence)
 headon_e2e(reconstruct_bad_extension EXPECT_FAIL EXPECT_OUTPUT "must end in .ply or .glb"
   COMMAND ${HEADON_TOOL} reconstruct --sequence ${E2E_OUT}/biwi_sequence --out ${E2E_OUT}/mesh.obj)
+
+# A short synthetic body-calibration (actor 4, 30 frames: the whole −90° → +90° swivel in ~6° steps)
+# and its empty scene, fused at 4 mm with the foreground by background subtraction and evaluated
+# against the ground truth with the issue's thresholds (measured: 0.37 / 0.98 mm, completeness
+# 0.86 / 2.73 mm, 0.033° / 1.04 mm; docs/reconstruction.md).
+set(TSDF_SYNTH ${E2E_OUT}/tsdf_synth)
+file(MAKE_DIRECTORY ${TSDF_SYNTH})
+add_test(NAME e2e.reconstruct_synth_body
+         COMMAND ${HEADON_TOOL} synth --actor 4 --scenario body-calibration --frames 30 --out ${TSDF_SYNTH}/body
+                 --overwrite --face-model ${E2E_OUT}/face_model.glb)
+add_test(NAME e2e.reconstruct_synth_background
+         COMMAND ${HEADON_TOOL} synth --actor 4 --scenario background --frames 1 --out ${TSDF_SYNTH}/background
+                 --overwrite --face-model ${E2E_OUT}/face_model.glb)
+set_tests_properties(e2e.reconstruct_synth_body e2e.reconstruct_synth_background PROPERTIES
+                     FIXTURES_SETUP tsdf_synth FIXTURES_REQUIRED face_model)
+headon_e2e(reconstruct_synth
+  COMMAND ${HEADON_TOOL} reconstruct --sequence ${TSDF_SYNTH}/body --background ${TSDF_SYNTH}/background
+          --out ${TSDF_SYNTH}/mesh.ply --voxel 0.004 --groundtruth --json ${TSDF_SYNTH}/reconstruct.json
+  JSON ${TSDF_SYNTH}/reconstruct.json
+  CHECKS "frames>=30;surface_mean_mm<=2;surface_p95_mm<=5;completeness_mean_mm<=2;completeness_p95_mm<=5;pose_rot_median_deg<=0.5;pose_trans_median_mm<=2;groundtruth_vertices_seen>=5000")
+set_tests_properties(e2e.reconstruct_synth PROPERTIES FIXTURES_REQUIRED tsdf_synth)
+# --groundtruth on a sequence without a torso pose (Biwi has head poses only): a clear error.
+headon_e2e(reconstruct_groundtruth_missing EXPECT_FAIL EXPECT_OUTPUT "has no torso_pose"
+  COMMAND ${HEADON_TOOL} reconstruct --sequence ${E2E_OUT}/biwi_sequence --out ${E2E_OUT}/biwi_gt.ply
+          --max-depth 1.5 --groundtruth)
+set_tests_properties(e2e.reconstruct_groundtruth_missing PROPERTIES FIXTURES_REQUIRED biwi_sequence)
