@@ -65,7 +65,7 @@ Result<std::unique_ptr<ActorRenderer>> ActorRenderer::create(gpu::Context& conte
     const char* part_names[k_part_count] = {"synth.skin.triangles", "synth.mouth.triangles", "synth.eye_left.triangles",
                                             "synth.eye_right.triangles", "synth.lashes.triangles"};
     for (size_t p = 0; p < k_part_count; ++p) uploads.push_back(upload_of(r->m_part_triangles[p], g.parts[p], part_names[p]));
-    if (auto ok = upload_all(context, uploads); !ok) return make_error("synth: uploading the actor failed: " + ok.error().reason);
+    if (auto ok = upload_all(context, uploads); !ok) return make_error("uploading the actor to the GPU failed: " + ok.error().reason);
 
     struct TextureUpload {
         raster::Texture* texture;

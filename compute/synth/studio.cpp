@@ -127,9 +127,11 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
     const auto start = Clock::now();
     const uint32_t frames = frame_count(o);
     if (frames < 1 || frames > k_max_frames)
-        return make_error("synth: --frames " + std::to_string(frames) + " is outside 1.." + std::to_string(k_max_frames));
+        return make_error(std::to_string(frames) + " frames (" +
+                          (o.frames ? std::string("--frames") : "the scenario's duration at --fps") + ") is outside 1.." +
+                          std::to_string(k_max_frames));
     if (!(o.fps > 0 && o.fps <= k_max_fps))
-        return make_error("synth: --fps " + std::to_string(o.fps) + " is outside (0, " + std::to_string(int(k_max_fps)) + "]");
+        return make_error("--fps " + std::to_string(o.fps) + " is outside (0, " + std::to_string(int(k_max_fps)) + "]");
     const Intrinsics& k = o.sensor.intrinsics;
 
     // The writer first: a bad --out fails before seconds of set-up.
@@ -214,7 +216,7 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
         t = Clock::now();
         const bool want_mesh = state.actor && (i == 0 || o.all_meshes);
         if (auto ok = renderer.value()->render(state, frame, want_mesh, rendered); !ok)
-            return make_error("synth: frame " + std::to_string(i) + ": " + ok.error().reason);
+            return make_error("frame " + std::to_string(i) + ": " + ok.error().reason);
         report.render_ms += ms_since(t);
         report.gpu_ms += renderer.value()->last_profile().total_ms();
         for (const auto& pass : renderer.value()->last_profile().passes) report.pass_ms[pass.name] += pass.ms;
