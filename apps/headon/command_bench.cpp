@@ -141,6 +141,7 @@ nlohmann::json run_open3d(const std::filesystem::path& sequence, int frames) {
 int run_bench(Args& args) {
     if (args.flag("--capture")) return run_bench_capture(args);  // bench_capture.cpp
     if (args.flag("--synth")) return run_bench_synth(args);  // bench_synth.cpp
+    if (args.flag("--tsdf")) return run_bench_tsdf(args);  // bench_tsdf.cpp
     auto json_path = args.value("--json");
     std::filesystem::path sequence_dir =
         args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");
