@@ -50,13 +50,14 @@ Actor make_actor(uint64_t seed, uint32_t identity_count) {
     actor.skin.lip = actor.skin.tone * glm::dvec3(0.86, 0.58, 0.58) * look.uniform(0.85, 1.0);
     // Hair: black, browns, blond, auburn; darker skins get darker hair more often.
     const double hair_t = std::clamp(look.uniform() * (1.0 - 0.6 * tone_t), 0.0, 1.0);
-    actor.hair.colour = palette({{0.025, 0.02, 0.018}, {0.07, 0.045, 0.03}, {0.16, 0.10, 0.06}, {0.30, 0.17, 0.08},
-                                 {0.55, 0.42, 0.25}},
+    // (Kept clearly darker and more saturated than the skin: hair the skin's colour reads as baldness.)
+    actor.hair.colour = palette({{0.02, 0.017, 0.015}, {0.05, 0.033, 0.022}, {0.11, 0.065, 0.035}, {0.24, 0.10, 0.04},
+                                 {0.40, 0.28, 0.12}},
                                 hair_t);
-    actor.hair.thickness_m = look.uniform(0.008, 0.022);
+    actor.hair.thickness_m = look.uniform(0.02, 0.04);
     actor.hair.hairline_m = look.uniform(0.045, 0.065);
     actor.hair.sideburn_m = look.uniform(0.0, 0.02);
-    actor.hair.strand_contrast = look.uniform(0.15, 0.35);
+    actor.hair.strand_contrast = look.uniform(0.25, 0.45);
     const double iris_t = look.uniform();
     actor.eyes.iris = palette({{0.12, 0.06, 0.03}, {0.25, 0.14, 0.06}, {0.28, 0.26, 0.12}, {0.20, 0.30, 0.38},
                                {0.30, 0.42, 0.55}},

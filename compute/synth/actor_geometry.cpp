@@ -269,7 +269,7 @@ ActorGeometry build_actor_geometry(const Actor& actor, const PosedFace& face, co
                 shell_index[v] = int64_t(g.hair.source.size());
                 g.hair.source.push_back(v);
                 const double crown = smoothstep(-0.06, -0.12, face.rest(v).y);
-                g.hair.offset_m.push_back(0.0015 + actor.hair.thickness_m * smoothstep(0.0, 1.0, g.hair_mask[v]) * (0.55 + 0.45 * crown));
+                g.hair.offset_m.push_back(0.0015 + actor.hair.thickness_m * smoothstep(0.0, 1.0, g.hair_mask[v]) * (0.7 + 0.3 * crown));
                 g.hair.rest_normal.push_back(normals[v]);
                 g.hair.uvs.push_back(g.atlas_uvs[v]);
             }
