@@ -69,8 +69,9 @@ Result<SequenceWriter> SequenceWriter::create(const std::filesystem::path& dir_i
     for (const char* sub : {"", "color", "depth", "groundtruth"}) {
         std::filesystem::create_directories(writer.m_sequence.dir / sub, ec);
         if (ec) {
+            const std::string reason = ec.message();  // before remove_all reuses ec
             std::filesystem::remove_all(writer.m_sequence.dir, ec);
-            return make_error("cannot create " + quoted(writer.m_sequence.dir / sub) + ": " + ec.message());
+            return make_error("cannot create " + quoted(writer.m_sequence.dir / sub) + ": " + reason);
         }
     }
     writer.m_active = true;
