@@ -184,6 +184,7 @@ namespace {
 // Positions are float on the GPU: within this distance of a voxel face either side may be read.
 constexpr double k_position_eps = 1e-5;  // m
 constexpr double k_value_eps = 1e-6;     // a tsdf this close to 0 may take either sign in float
+constexpr double k_float_position = 1e-6;  // relative error of a float sample position (a few roundings)
 
 // As glsl/tsdf/raycast.comp: the nearest voxel's tsdf, 2 when unobserved.
 double nearest(const Volume& volume, const glm::dvec3& x) {
@@ -262,7 +263,10 @@ struct Tracer {
                         glm::dot(glm::normalize(g2), glm::normalize(gradient)) < std::cos(1e-4))
                         ambiguous = true;
                 }
-        if (sign_matters && valid && std::abs(value) < k_value_eps) ambiguous = true;
+        // Float rounds the sample position by ~|x|·2⁻²³ per operation, which moves the value by the
+        // gradient times that: far from the origin this outweighs k_value_eps.
+        const double value_eps = std::max(k_value_eps, glm::length(gradient) / voxel * glm::length(x) * k_float_position);
+        if (sign_matters && valid && std::abs(value) < value_eps) ambiguous = true;
         return valid;
     }
 };
@@ -309,8 +313,22 @@ RaycastImage raycast(const Volume& volume, const Intrinsics& k, const glm::dmat4
             if (hit < 0) continue;
             double ta = (hit - 1) * step, tb = hit * step, fa = previous, fb = f_hit, fm;
             glm::dvec3 gradient, rgb;
-            if (tracer.evaluate(origin + ta * ray, fm, gradient, rgb) && fm > 0.0) fa = fm;
-            if (tracer.evaluate(origin + tb * ray, fm, gradient, rgb) && fm < 0.0) fb = fm;
+            // As the shader: an end whose trilinear value has the other end's sign moves the bracket a step.
+            double fc;
+            const bool valid_a = tracer.evaluate(origin + ta * ray, fm, gradient, rgb);
+            if (valid_a && fm > 0.0) {
+                fa = fm;
+            } else if (valid_a && tracer.evaluate(origin + (ta - step) * ray, fc, gradient, rgb) && fc > 0.0) {
+                tb = ta, fb = fm;
+                ta -= step, fa = fc;
+            }
+            const bool valid_b = tracer.evaluate(origin + tb * ray, fm, gradient, rgb);
+            if (valid_b && fm < 0.0) {
+                fb = fm;
+            } else if (valid_b && tracer.evaluate(origin + (tb + step) * ray, fc, gradient, rgb) && fc < 0.0) {
+                ta = tb, fa = fm;
+                tb += step, fb = fc;
+            }
             for (int it = 0; it < 2; ++it) {
                 const double tm = ta + (tb - ta) * fa / (fa - fb);
                 if (!tracer.evaluate(origin + tm * ray, fm, gradient, rgb)) break;

@@ -2,8 +2,9 @@
 // tsdf.raycast: one ray per pixel through the model, marched inside its tile's interval
 // (tsdf.interval) at sample positions t = k·s, s = μ/2 (multiples of the step, so the samples do not
 // depend on rounding of the interval), reading the nearest voxel. The first step from an observed
-// positive to an observed negative sample brackets the surface; two secant steps on the trilinear
-// field and a final interpolation place it. Outputs: depth (camera z, 0 = no hit), the surface
+// positive to an observed negative sample brackets the surface (moved by a step where the
+// trilinear field disagrees with the nearest voxels about an end's sign); two secant steps on the
+// trilinear field and a final interpolation place it. Outputs: depth (camera z, 0 = no hit), the surface
 // record (z, unit normal facing the camera: the trilinear field's gradient) ICP reads, and colour.
 // CPU reference: tsdf_reference.cpp (raycast).
 //
@@ -95,9 +96,28 @@ void main() {
             float fa = previous, fb = f_hit;
             vec3 gradient, rgb;
             float fm;
-            // Trilinear values at the bracket where they are observed, else the nearest ones.
-            if (trilinear(origin + ta * ray, fm, gradient, rgb) && fm > 0.0) fa = fm;
-            if (trilinear(origin + tb * ray, fm, gradient, rgb) && fm < 0.0) fb = fm;
+            // Trilinear values at the bracket where they are observed, else the nearest ones. The
+            // nearest voxels' staircase can bracket a step early or late: when the trilinear field at
+            // an end already has the other end's sign, the bracket moves one step where it holds.
+            float fc;
+            bool valid_a = trilinear(origin + ta * ray, fm, gradient, rgb);
+            if (valid_a && fm > 0.0) {
+                fa = fm;
+            } else if (valid_a && trilinear(origin + (ta - step_t) * ray, fc, gradient, rgb) && fc > 0.0) {
+                tb = ta;
+                fb = fm;
+                ta -= step_t;
+                fa = fc;
+            }
+            bool valid_b = trilinear(origin + tb * ray, fm, gradient, rgb);
+            if (valid_b && fm < 0.0) {
+                fb = fm;
+            } else if (valid_b && trilinear(origin + (tb + step_t) * ray, fc, gradient, rgb) && fc < 0.0) {
+                ta = tb;
+                fa = fm;
+                tb += step_t;
+                fb = fc;
+            }
             for (int it = 0; it < 2; ++it) {
                 float tm = ta + (tb - ta) * fa / (fa - fb);
                 if (!trilinear(origin + tm * ray, fm, gradient, rgb)) break;

@@ -26,8 +26,8 @@ headon_e2e(reconstruct_bad_extension EXPECT_FAIL EXPECT_OUTPUT "must end in .ply
 
 # A short synthetic body-calibration (actor 4, 30 frames: the whole −90° → +90° swivel in ~6° steps)
 # and its empty scene, fused at 4 mm with the foreground by background subtraction and evaluated
-# against the ground truth with the issue's thresholds (measured: 0.37 / 0.98 mm, completeness
-# 0.86 / 2.73 mm, 0.033° / 1.04 mm; docs/reconstruction.md).
+# against the ground truth with the issue's thresholds (measured: 0.38 / 0.98 mm, completeness
+# 0.88 / 2.90 mm, 0.123° / 1.68 mm; docs/reconstruction.md).
 set(TSDF_SYNTH ${E2E_OUT}/tsdf_synth)
 file(MAKE_DIRECTORY ${TSDF_SYNTH})
 add_test(NAME e2e.reconstruct_synth_body
