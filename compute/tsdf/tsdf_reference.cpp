@@ -184,6 +184,7 @@ namespace {
 // Positions are float on the GPU: within this distance of a voxel face either side may be read.
 constexpr double k_position_eps = 1e-5;  // m
 constexpr double k_value_eps = 1e-6;     // a tsdf this close to 0 may take either sign in float
+constexpr double k_branch_agree_m = 1e-6;  // two traced branches that end this close agree
 constexpr double k_float_position = 1e-6;  // relative error of a float sample position (a few roundings)
 
 // As glsl/tsdf/raycast.comp: the nearest voxel's tsdf, 2 when unobserved.
@@ -248,7 +249,10 @@ struct Tracer {
 
     // sign_matters: the caller branches on the value's sign (not so at the final hit point, whose
     // value is ≈ 0 by construction and only feeds the normal).
-    bool evaluate(const glm::dvec3& x, double& value, glm::dvec3& gradient, glm::dvec3& rgb, bool sign_matters = true) {
+    // near_zero: instead of marking the ray, say whether the sign could go either way (the caller
+    // traces both).
+    bool evaluate(const glm::dvec3& x, double& value, glm::dvec3& gradient, glm::dvec3& rgb, bool sign_matters = true,
+                  bool* near_zero = nullptr) {
         const bool valid = trilinear(volume, x, value, gradient, rgb);
         const int faces = near_faces(x, voxel, 0.5);
         for (int i = 0; i < 3; ++i)
@@ -266,7 +270,9 @@ struct Tracer {
         // Float rounds the sample position by ~|x|·2⁻²³ per operation, which moves the value by the
         // gradient times that: far from the origin this outweighs k_value_eps.
         const double value_eps = std::max(k_value_eps, glm::length(gradient) / voxel * glm::length(x) * k_float_position);
-        if (sign_matters && valid && std::abs(value) < value_eps) ambiguous = true;
+        const bool either_sign = sign_matters && valid && std::abs(value) < value_eps;
+        if (near_zero) *near_zero = either_sign;
+        else if (either_sign) ambiguous = true;
         return valid;
     }
 };
@@ -329,13 +335,23 @@ RaycastImage raycast(const Volume& volume, const Intrinsics& k, const glm::dmat4
                 ta = tb, fa = fm;
                 tb += step, fb = fc;
             }
-            for (int it = 0; it < 2; ++it) {
-                const double tm = ta + (tb - ta) * fa / (fa - fb);
-                if (!tracer.evaluate(origin + tm * ray, fm, gradient, rgb)) break;
-                if (fm > 0.0) ta = tm, fa = fm;
-                else tb = tm, fb = fm;
-            }
-            const double t = ta + (tb - ta) * fa / (fa - fb);
+            // Two secant steps (as the shader). A step whose value may take either sign in float is
+            // traced both ways; the ray is ambiguous only if the two ends differ (a value ≈ 0 at an end
+            // pins the final interpolation there whichever side it replaces, so they mostly agree).
+            const auto refine = [&](const auto& self, double a, double fa_, double b, double fb_, int it) -> double {
+                if (it == 2) return a + (b - a) * fa_ / (fa_ - fb_);
+                const double tm = a + (b - a) * fa_ / (fa_ - fb_);
+                double f;
+                glm::dvec3 g, c;
+                bool near_zero = false;
+                if (!tracer.evaluate(origin + tm * ray, f, g, c, true, &near_zero)) return a + (b - a) * fa_ / (fa_ - fb_);
+                const double positive = self(self, tm, f, b, fb_, it + 1);
+                if (!near_zero && f > 0.0) return positive;
+                const double negative = self(self, a, fa_, tm, f, it + 1);
+                if (near_zero && std::abs(positive - negative) > k_branch_agree_m) tracer.ambiguous = true;
+                return f > 0.0 ? positive : negative;
+            };
+            const double t = refine(refine, ta, fa, tb, fb, 0);
             out.depth[px] = t * ray_camera.z;
             const bool valid = tracer.evaluate(origin + t * ray, fm, gradient, rgb, false);
             const glm::dvec3 nc = r * gradient;
