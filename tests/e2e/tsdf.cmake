@@ -49,3 +49,10 @@ headon_e2e(reconstruct_groundtruth_missing EXPECT_FAIL EXPECT_OUTPUT "has no tor
   COMMAND ${HEADON_TOOL} reconstruct --sequence ${E2E_OUT}/biwi_sequence --out ${E2E_OUT}/biwi_gt.ply
           --max-depth 1.5 --groundtruth)
 set_tests_properties(e2e.reconstruct_groundtruth_missing PROPERTIES FIXTURES_REQUIRED biwi_sequence)
+# Bad input before any work: a missing --background sequence, an --out folder that does not exist.
+headon_e2e(reconstruct_missing_background EXPECT_FAIL EXPECT_OUTPUT "--background: "
+  COMMAND ${HEADON_TOOL} reconstruct --sequence ${E2E_OUT}/biwi_sequence --out ${E2E_OUT}/biwi_bg.ply
+          --background ${E2E_OUT}/no_such_background)
+set_tests_properties(e2e.reconstruct_missing_background PROPERTIES FIXTURES_REQUIRED biwi_sequence)
+headon_e2e(reconstruct_missing_out_folder EXPECT_FAIL EXPECT_OUTPUT "does not exist"
+  COMMAND ${HEADON_TOOL} reconstruct --sequence ${E2E_OUT}/biwi_sequence --out ${E2E_OUT}/no_such_folder/mesh.ply)
