@@ -7,41 +7,24 @@
 #include "compute/mesh/mesh_conformance.h"
 #include "compute/tsdf/tsdf_conformance.h"
 #include "compute/tsdf/tsdf_volume.h"
+#include "conformance_checks.h"
 #include "gpu_test_context.h"
 
 using namespace headon;
 using headon::test::gpu_context;
-
-namespace {
-
-const conformance::Inputs& inputs() {
-    static auto loaded = conformance::load_inputs(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");
-    if (!loaded) {
-        std::fprintf(stderr, "conformance inputs: %s\n", loaded.error().reason.c_str());
-        std::abort();
-    }
-    return *loaded;
-}
-
-void expect_all_pass(const std::vector<conformance::Check>& checks, size_t expected) {
-    EXPECT_EQ(checks.size(), expected);
-    for (const auto& c : checks)
-        EXPECT_TRUE(c.passed) << c.name << ": max " << c.max_err << " rms " << c.rms_err << " tol " << c.tolerance << " "
-                              << c.detail;
-}
-
-}  // namespace
+using headon::test::expect_all_pass;
+using headon::test::conformance_inputs;
 
 class Tsdf : public headon::test::GpuTest {};
 
 TEST_F(Tsdf, KernelsSynthetic) {
     graph::TransientPool pool(gpu_context());
-    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, inputs().synthetic), 6);
+    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, conformance_inputs().synthetic), 6);
 }
 
 TEST_F(Tsdf, KernelsRealKinect) {
     graph::TransientPool pool(gpu_context());
-    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, inputs().real), 6);
+    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, conformance_inputs().real), 6);
 }
 
 // A volume too small for the frame reports that it is full, naming its capacity.
@@ -49,7 +32,7 @@ TEST_F(Tsdf, FullVolumeIsAnError) {
     graph::TransientPool pool(gpu_context());
     auto volume = tsdf::TsdfVolume::create(gpu_context(), {.voxel_size_m = 0.004f, .max_blocks = 64});
     ASSERT_TRUE(volume.ok()) << volume.error().reason;
-    const auto& frame = inputs().synthetic.target;
+    const auto& frame = conformance_inputs().synthetic.target;
     std::vector<float> depth(frame.depth_mm.pixels.size());
     for (size_t i = 0; i < depth.size(); ++i) depth[i] = float(frame.depth_mm.pixels[i]) * 0.001f;
     shader::TsdfCounters counters{};
@@ -70,10 +53,10 @@ TEST_F(Tsdf, FullVolumeIsAnError) {
 
 TEST_F(Tsdf, MarchingCubesSynthetic) {
     graph::TransientPool pool(gpu_context());
-    expect_all_pass(mesh::check_mesh_kernels(gpu_context(), pool, inputs().synthetic.target), 2);
+    expect_all_pass(mesh::check_mesh_kernels(gpu_context(), pool, conformance_inputs().synthetic.target), 2);
 }
 
 TEST_F(Tsdf, MarchingCubesRealKinect) {
     graph::TransientPool pool(gpu_context());
-    expect_all_pass(mesh::check_mesh_kernels(gpu_context(), pool, inputs().real.target), 2);
+    expect_all_pass(mesh::check_mesh_kernels(gpu_context(), pool, conformance_inputs().real.target), 2);
 }
