@@ -1,5 +1,7 @@
 file(GLOB HEADON_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/headon/*.cpp)
 add_executable(headon ${HEADON_CLI_SOURCES})
-target_link_libraries(headon PRIVATE headon_compute)
+# highgui only for the tool's windows (`play --show`); the engine never opens one.
+find_package(OpenCV 4 REQUIRED COMPONENTS highgui)
+target_link_libraries(headon PRIVATE headon_compute opencv_highgui)
 target_compile_definitions(headon PRIVATE HEADON_SHARED_DIR="${HEADON_SHARED_DIR}"
                            HEADON_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

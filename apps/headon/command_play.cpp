@@ -1,11 +1,11 @@
-// `headon play DIR [--realtime] [--compare REF] [--json FILE]`: plays a sequence folder (or
+// `headon play DIR [--realtime] [--show] [--compare REF] [--json FILE]`: plays a sequence folder (or
 // anything the file source reads) through the capture path and prints statistics: frames, rate,
 // timestamp jitter, gaps (frames the recording is missing), the queue's drops and pairing. With
 // --realtime frames come at their timestamps and a slow consumer loses frames (counted); without
 // it they come as fast as they are read, none dropped. --compare REF checks every frame's depth,
 // colour and timestamp against another recording's first frames, bit for bit (record → play round
 // trips; a reference with fewer frames is a mismatch).
-// There is no display here, so nothing is shown; the numbers are the output.
+// --show draws the frames in a window (play_window.h; needs a display), q or Esc stops early.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/headon/commands.h"
+#include "apps/headon/play_window.h"
 #include "engine/capture/frame_queue.h"
 #include "engine/io/atomic_file.h"
 
@@ -29,12 +30,13 @@ double percentile(std::vector<double> v, double p) {
 
 int run_play(Args& args) {
     const bool realtime = args.flag("--realtime");
+    const bool show = args.flag("--show");
     auto compare = args.value("--compare");
     auto json_path = args.value("--json");
     auto dir = args.positional();
     if (!args.finish("play") || args.failed()) return 2;
     if (!dir) {
-        std::fprintf(stderr, "usage: headon play DIR [--realtime] [--compare REF] [--json FILE]\n");
+        std::fprintf(stderr, "usage: headon play DIR [--realtime] [--show] [--compare REF] [--json FILE]\n");
         return 2;
     }
     auto source = capture::open_source("file:" + *dir + (realtime ? "" : "?pace=fast"));
@@ -58,6 +60,15 @@ int run_play(Args& args) {
         }
     }
     const capture::SourceInfo& info = (*source)->info();
+    std::unique_ptr<PlayWindow> window;
+    if (show) {
+        auto opened = PlayWindow::open("headon play " + *dir, info.depth_unit_m);
+        if (!opened) {
+            std::fprintf(stderr, "headon play: %s\n", opened.error().reason.c_str());
+            return 2;
+        }
+        window = std::move(*opened);
+    }
     capture::FrameQueue queue(capture::queue_options_for(info, 2));
     if (auto ok = (*source)->start(queue); !ok) {
         std::fprintf(stderr, "headon play: %s\n", ok.error().reason.c_str());
@@ -70,6 +81,7 @@ int run_play(Args& args) {
     while (auto f = queue.pop(std::chrono::milliseconds(10'000))) {
         timestamps.push_back(f->timestamp_us());
         wait_ms.push_back(double(capture::steady_now_us() - f->arrival_us()) * 1e-3);
+        if (window && !window->show(*f)) break;
         if (reference) {
             auto r = reference_queue->pop(std::chrono::milliseconds(10'000));
             if (!r) {
@@ -109,6 +121,7 @@ int run_play(Args& args) {
                 "wait arrival->consumer median %.2f ms\n",
                 realtime ? "real time" : "as fast as possible", (unsigned long long)stats.delivered, (unsigned long long)stats.dropped,
                 (unsigned long long)stats.unpaired, (unsigned long long)stats.max_pair_gap_seen_us, percentile(wait_ms, 0.5));
+    if (window) std::printf("  shown in a window: %llu frames\n", (unsigned long long)window->shown());
     if (reference)
         std::printf("  compared with %s: %llu frames; mismatched depth %llu, colour %llu, timestamps %llu%s\n", compare->c_str(),
                     (unsigned long long)compared, (unsigned long long)depth_mismatch, (unsigned long long)color_mismatch,

@@ -67,3 +67,14 @@ headon_e2e(record_unknown_kind EXPECT_FAIL
   COMMAND ${HEADON_TOOL} record --source webcam:0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "unknown kind 'webcam'")
 headon_e2e(devices_lists_capture
   COMMAND ${HEADON_TOOL} devices EXPECT_OUTPUT "cameras and sensors:.*searched V4L2.*searched OpenNI2")
+
+# `play --show` under Xvfb (a real X server without a screen): every frame drawn in a window; and
+# without a display, a clear refusal rather than a crash in the GUI toolkit.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+headon_e2e(play_show_window
+  COMMAND ${XVFB_RUN} -a ${HEADON_TOOL} play ${CAPTURE_OUT}/roundtrip --show EXPECT_OUTPUT "shown in a window: 30 frames")
+set_tests_properties(e2e.play_show_window PROPERTIES FIXTURES_REQUIRED capture_roundtrip)
+headon_e2e(play_show_without_display EXPECT_FAIL
+  COMMAND ${HEADON_TOOL} play ${CAPTURE_OUT}/roundtrip --show EXPECT_OUTPUT "--show needs a display")
+set_tests_properties(e2e.play_show_without_display PROPERTIES FIXTURES_REQUIRED capture_roundtrip
+                     ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")
