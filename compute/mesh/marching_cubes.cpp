@@ -19,12 +19,15 @@ using graph::PassKind;
 struct Clear {
     BufferHandle counters;
 };
+struct Neighbours {
+    BufferHandle keys, values, tsdf_counters, blocks, neighbours, surface;
+};
 struct Vertices {
     BufferHandle keys, values, tsdf_counters, blocks, voxels, colours, counters, edge_vertex, positions, vertex_colours,
-        vertex_keys;
+        vertex_keys, neighbours, surface;
 };
 struct Triangles {
-    BufferHandle keys, values, tsdf_counters, blocks, voxels, table, counters, edge_vertex, triangles;
+    BufferHandle keys, values, tsdf_counters, blocks, voxels, table, counters, edge_vertex, triangles, neighbours, surface;
 };
 
 }  // namespace
@@ -54,11 +57,13 @@ Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& 
     std::vector<shader::MeshCounters> counters;
     auto ok = gpu_run::run_once(context, pool, [&](graph::FrameGraph& graph) {
         tsdf::VolumeHandles v = volume.import(graph);
-        gpu::ComputePipelineDesc vertices_desc = passes::storage_buffers_pipeline("mesh/mc_vertices", 11, sizeof(push));
+        const gpu::ComputePipeline* neighbours_pipeline =
+            graph.compute_pipeline(passes::storage_buffers_pipeline("mesh/mc_neighbours", 6, sizeof(push)));
+        gpu::ComputePipelineDesc vertices_desc = passes::storage_buffers_pipeline("mesh/mc_vertices", 13, sizeof(push));
         vertices_desc.specialization = {color ? 1u : 0u};
         const gpu::ComputePipeline* vertices_pipeline = graph.compute_pipeline(vertices_desc);
         const gpu::ComputePipeline* triangles_pipeline =
-            graph.compute_pipeline(passes::storage_buffers_pipeline("mesh/mc_triangles", 9, sizeof(push)));
+            graph.compute_pipeline(passes::storage_buffers_pipeline("mesh/mc_triangles", 11, sizeof(push)));
         BufferHandle table_buffer = graph.upload_new_buffer("mesh.table", table.data(), table.size() * 4);
         BufferHandle mesh_counters =
             graph
@@ -69,6 +74,21 @@ Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& 
                     },
                     [](const Clear& d, PassContext& ctx) { ctx.fill_buffer(d.counters, 0); })
                 .counters;
+        // Each block's seven neighbours, looked up once (mc_neighbours.comp).
+        const auto& nb = graph.add_pass<Neighbours>(
+            "mesh.neighbours", PassKind::compute,
+            [&](PassBuilder& b, Neighbours& d) {
+                d.keys = b.read(v.keys);
+                d.values = b.read(v.values);
+                d.tsdf_counters = b.read(v.counters);
+                d.blocks = b.read(v.blocks);
+                d.neighbours = b.write(b.create_buffer({.size = uint64_t(blocks) * 8 * 4, .name = "mesh.neighbours"}));
+                d.surface = b.write(b.create_buffer({.size = uint64_t(blocks) * 4, .name = "mesh.surface"}));
+            },
+            [neighbours_pipeline, push](const Neighbours& d, PassContext& ctx) {
+                ctx.dispatch(neighbours_pipeline, {d.keys, d.values, d.tsdf_counters, d.blocks, d.neighbours, d.surface}, push,
+                             {tsdf::k_strided_groups, 1, 1});
+            });
         const auto& vx = graph.add_pass<Vertices>(
             "mesh.vertices", PassKind::compute,
             [&](PassBuilder& b, Vertices& d) {
@@ -83,11 +103,13 @@ Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& 
                 d.positions = b.write(b.create_buffer({.size = uint64_t(max_vertices) * 16, .name = "mesh.positions"}));
                 d.vertex_colours = b.write(b.create_buffer({.size = uint64_t(max_vertices) * 4, .name = "mesh.colours"}));
                 d.vertex_keys = b.write(b.create_buffer({.size = uint64_t(max_vertices) * 16, .name = "mesh.vertex_keys"}));
+                d.neighbours = b.read(nb.neighbours);
+                d.surface = b.write(nb.surface, Access::storage_read_write);
             },
             [vertices_pipeline, push](const Vertices& d, PassContext& ctx) {
                 ctx.dispatch(vertices_pipeline,
                              {d.keys, d.values, d.tsdf_counters, d.blocks, d.voxels, d.colours, d.counters, d.edge_vertex,
-                              d.positions, d.vertex_colours, d.vertex_keys},
+                              d.positions, d.vertex_colours, d.vertex_keys, d.neighbours, d.surface},
                              push, {tsdf::k_strided_groups, 1, 1});
             });
         const auto& tr = graph.add_pass<Triangles>(
@@ -102,11 +124,13 @@ Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& 
                 d.counters = b.write(vx.counters, Access::storage_read_write);
                 d.edge_vertex = b.read(vx.edge_vertex);
                 d.triangles = b.write(b.create_buffer({.size = uint64_t(max_triangles) * 16, .name = "mesh.triangles"}));
+                d.neighbours = b.read(nb.neighbours);
+                d.surface = b.read(vx.surface);
             },
             [triangles_pipeline, push](const Triangles& d, PassContext& ctx) {
                 ctx.dispatch(triangles_pipeline,
                              {d.keys, d.values, d.tsdf_counters, d.blocks, d.voxels, d.table, d.counters, d.edge_vertex,
-                              d.triangles},
+                              d.triangles, d.neighbours, d.surface},
                              push, {tsdf::k_strided_groups, 1, 1});
             });
         gpu_run::read_into(graph, "mesh.counters.readback", tr.counters, counters);

@@ -186,9 +186,9 @@ void TsdfVolume::add_integrate(graph::FrameGraph& graph, VolumeHandles& v, Buffe
             d.depth = b.read(depth);
             d.pose = b.read(pose);
         },
-        [allocate, push, k](const Allocate& d, PassContext& ctx) {
+        [allocate, push](const Allocate& d, PassContext& ctx) {
             ctx.dispatch(allocate, {d.counters, d.keys, d.values, d.blocks, d.stamps, d.touched, d.depth, d.pose}, push,
-                         pixel_groups(k));
+                         {k_strided_groups, 1, 1});
         });
     v.counters = a.counters, v.keys = a.keys, v.values = a.values, v.blocks = a.blocks, v.stamps = a.stamps,
     v.touched = a.touched;

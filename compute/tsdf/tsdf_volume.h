@@ -96,8 +96,8 @@ private:
 // buffer range Vulkan guarantees.
 constexpr uint32_t k_max_blocks = 32768;
 
-// Invocations of the strided TSDF dispatches (integrate, interval): enough to fill lavapipe's
-// threads several times over; a real GPU would want more.
+// Invocations of the strided TSDF dispatches (allocate, integrate, interval; marching cubes): enough
+// to fill lavapipe's threads several times over; a real GPU would want more.
 constexpr uint32_t k_strided_groups = 64;
 constexpr uint32_t k_strided_invocations = k_strided_groups * 64;
 

@@ -19,44 +19,53 @@ layout(std430, binding = 7) writeonly buffer EdgeVertex { uint edge_vertex[]; };
 layout(std430, binding = 8) writeonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = 9) writeonly buffer VertexColours { uint vertex_colours[]; };
 layout(std430, binding = 10) writeonly buffer VertexKeys { ivec4 vertex_keys[]; };
+layout(std430, binding = 11) readonly buffer Neighbours { uint neighbours[]; };  // mesh.neighbours
+// 1 where one of the block's edges has a vertex (cleared by mesh.neighbours; lets mesh.triangles skip
+// blocks no triangle can touch).
+layout(std430, binding = 12) writeonly buffer Surface { uint surface[]; };
 layout(push_constant) uniform PushBlock { MeshPush pc; };
 
 #include "tsdf/hash.glsl"
 
 void main() {
-    uint total = min(tsdf_counters.blocks, uint(pc.max_blocks_hint)) * 512u;
-    for (uint i = gl_GlobalInvocationID.x; i < total; i += pc.invocations) {
-        uint block = i >> 9;
-        uint v = i & 511u;
-        ivec3 voxel = blocks[block].xyz * 8 + ivec3(v & 7u, (v >> 3) & 7u, v >> 6);
-        vec2 here = voxels[i];
-        for (int axis = 0; axis < 3; ++axis) {
-            ivec3 other = voxel;
-            other[axis] += 1;
-            uint other_block = (v >> (3u * uint(axis)) & 7u) == 7u ? lookup_block(block_of(other), pc.slot_mask) : block;
-            uint other_index = other_block * 512u + local_index(other);
-            vec2 there = other_block == HEADON_TSDF_EMPTY ? vec2(0.0) : voxels[other_index];
-            bool crossing = all(bvec3(here.y >= pc.min_weight, there.y >= pc.min_weight, (here.x < 0.0) != (there.x < 0.0)));
-            uint id = HEADON_TSDF_EMPTY;
-            if (crossing) {
-                id = atomicAdd(counters.vertices, 1u);
-                if (id >= pc.max_vertices) {
-                    atomicOr(counters.overflow, 1u);
-                    id = HEADON_TSDF_EMPTY;
-                } else {
-                    float s = here.x / (here.x - there.x);
-                    vec3 p = vec3(voxel) + 0.5;
-                    p[axis] += s;
-                    positions[id] = vec4(p * pc.voxel_size, 1.0);
-                    vertex_keys[id] = ivec4(voxel, axis);
-                    if (WITH_COLOR) {
-                        vec4 a = unpackUnorm4x8(colours[i]);
-                        vec4 b = unpackUnorm4x8(colours[other_index]);
-                        vertex_colours[id] = packUnorm4x8(mix(a, b, s));
+    // One workgroup sweeps one block at a time, so the block, its coordinate and its neighbours are
+    // workgroup-uniform: lavapipe loads them once instead of gathering them per lane.
+    uint used = min(tsdf_counters.blocks, uint(pc.max_blocks_hint));
+    for (uint block = gl_WorkGroupID.x; block < used; block += gl_NumWorkGroups.x) {
+        ivec3 origin = blocks[block].xyz * 8;
+        for (uint v = gl_LocalInvocationID.x; v < 512u; v += gl_WorkGroupSize.x) {
+            uint i = block * 512u + v;
+            ivec3 voxel = origin + ivec3(v & 7u, (v >> 3) & 7u, v >> 6);
+            vec2 here = voxels[i];
+            for (int axis = 0; axis < 3; ++axis) {
+                ivec3 other = voxel;
+                other[axis] += 1;
+                uint other_block = (v >> (3u * uint(axis)) & 7u) == 7u ? neighbours[block * 8u + (1u << uint(axis))] : block;
+                uint other_index = other_block * 512u + local_index(other);
+                vec2 there = other_block == HEADON_TSDF_EMPTY ? vec2(0.0) : voxels[other_index];
+                bool crossing = all(bvec3(here.y >= pc.min_weight, there.y >= pc.min_weight, (here.x < 0.0) != (there.x < 0.0)));
+                uint id = HEADON_TSDF_EMPTY;
+                if (crossing) {
+                    surface[block] = 1u;
+                    id = atomicAdd(counters.vertices, 1u);
+                    if (id >= pc.max_vertices) {
+                        atomicOr(counters.overflow, 1u);
+                        id = HEADON_TSDF_EMPTY;
+                    } else {
+                        float s = here.x / (here.x - there.x);
+                        vec3 p = vec3(voxel) + 0.5;
+                        p[axis] += s;
+                        positions[id] = vec4(p * pc.voxel_size, 1.0);
+                        vertex_keys[id] = ivec4(voxel, axis);
+                        if (WITH_COLOR) {
+                            vec4 a = unpackUnorm4x8(colours[i]);
+                            vec4 b = unpackUnorm4x8(colours[other_index]);
+                            vertex_colours[id] = packUnorm4x8(mix(a, b, s));
+                        }
                     }
                 }
+                edge_vertex[i * 3u + uint(axis)] = id;
             }
-            edge_vertex[i * 3u + uint(axis)] = id;
         }
     }
 }

@@ -26,6 +26,9 @@ layout(push_constant) uniform PushBlock { TsdfPush pc; };
 #include "tsdf/hash.glsl"
 
 void touch(uint index) {
+    // A plain read first: most pixels reach blocks another pixel has already listed this frame, and
+    // on lavapipe an atomic costs a per-lane loop where a load is one gather.
+    if (stamps[index] == pc.frame) return;
     if (atomicExchange(stamps[index], pc.frame) != pc.frame) {
         uint t = atomicAdd(counters.touched, 1u);
         if (t < pc.max_blocks) touched[t] = index;
@@ -40,6 +43,18 @@ void insert(ivec3 b) {
     uint key = pack_key(b);
     uint slot = slot_hash(b) & pc.slot_mask;
     for (uint i = 0u; i < HEADON_TSDF_MAX_PROBES; ++i) {
+        // Plain read first (see touch): an occupied slot needs no compare-and-swap. A key read as
+        // empty may be claimed meanwhile; the compare-and-swap below settles that.
+        uint seen = keys[slot];
+        if (seen == key) {
+            uint index = values[slot];
+            if (index != HEADON_TSDF_EMPTY) touch(index);
+            return;
+        }
+        if (seen != HEADON_TSDF_EMPTY) {
+            slot = (slot + 1u) & pc.slot_mask;
+            continue;
+        }
         uint previous = atomicCompSwap(keys[slot], HEADON_TSDF_EMPTY, key);
         if (previous == HEADON_TSDF_EMPTY) {
             uint index = atomicAdd(counters.blocks, 1u);
@@ -62,13 +77,10 @@ void insert(ivec3 b) {
     atomicOr(counters.overflow, HEADON_TSDF_OVERFLOW_PROBES);
 }
 
-void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= pc.width * pc.height) return;
+void allocate_pixel(uint i, mat4 world_from_frame) {
     float d = depth[i];
     if (!(d > 0.0 && d >= pc.depth_min && d <= pc.depth_max)) return;
     vec2 pixel = vec2(i % pc.width, i / pc.width);
-    mat4 world_from_frame = pc.pose * reference_from_frame;
     float block_size = pc.voxel_size * float(HEADON_TSDF_BLOCK);
     float z0 = max(d - pc.truncation, 1e-3);
     vec3 a = (world_from_frame * vec4(back_project(pixel, z0, pc.intrinsics), 1.0)).xyz / block_size;
@@ -100,4 +112,12 @@ void main() {
             t_max.z += t_delta.z;
         }
     }
+}
+
+// A fixed number of invocations sweeps the pixels with a stride (as tsdf.integrate does): on
+// lavapipe one workgroup per 64 pixels costs more in dispatch than the mostly empty pixels do.
+void main() {
+    mat4 world_from_frame = pc.pose * reference_from_frame;
+    uint pixels = pc.width * pc.height;
+    for (uint i = gl_GlobalInvocationID.x; i < pixels; i += pc.invocations) allocate_pixel(i, world_from_frame);
 }

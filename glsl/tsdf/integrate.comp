@@ -5,9 +5,9 @@
 // to the cap, and (with colour) the colour is averaged with the same weights.
 // CPU reference: tsdf_reference.cpp (integrate).
 //
-// A fixed number of invocations sweeps the touched voxels with a stride (no indirect dispatch and
-// no CPU round trip for the count); each iteration is one voxel, so the loop has no inner branch
-// but the update itself.
+// A fixed number of workgroups sweeps the touched blocks with a stride (no indirect dispatch and
+// no CPU round trip for the count), one block per workgroup at a time; each inner iteration is one
+// voxel, so the loop has no inner branch but the update itself.
 #include "common/tsdf_interface.h"
 
 layout(local_size_x = 64) in;
@@ -27,30 +27,34 @@ void main() {
     mat3 rt = transpose(mat3(world_from_frame));
     vec3 t = -(rt * world_from_frame[3].xyz);
     vec2 f = pc.intrinsics.xy, c = pc.intrinsics.zw, size = vec2(pc.width, pc.height);
-    uint total = min(counters.touched, pc.max_blocks) * uint(HEADON_TSDF_BLOCK_VOXELS);
-    for (uint i = gl_GlobalInvocationID.x; i < total; i += pc.invocations) {
-        uint block = touched[i >> 9];
-        uint v = i & 511u;
-        ivec3 voxel = blocks[block].xyz * HEADON_TSDF_BLOCK + ivec3(v & 7u, (v >> 3) & 7u, v >> 6);
-        vec3 p = rt * ((vec3(voxel) + 0.5) * pc.voxel_size) + t;
-        vec2 uv = f * p.xy / p.z + c;
-        bool inside = all(bvec3(p.z > 0.0, all(greaterThanEqual(uv, vec2(0.0))), all(lessThan(uv, size))));
-        uvec2 q = uvec2(mix(vec2(0.0), uv, bvec2(inside)));
-        uint pixel = q.y * pc.width + q.x;
-        float d = depth[pixel];
-        float sdf = d - p.z;
-        bool update = all(bvec4(inside, d > 0.0, all(bvec2(d >= pc.depth_min, d <= pc.depth_max)),
-                                sdf >= -pc.truncation));
-        if (update) {
-            uint index = block * uint(HEADON_TSDF_BLOCK_VOXELS) + v;
-            vec2 old = voxels[index];
-            float tsdf = min(1.0, sdf / pc.truncation);
-            float w = old.y;
-            voxels[index] = vec2((old.x * w + tsdf) / (w + 1.0), min(w + 1.0, pc.max_weight));
-            if (WITH_COLOR) {
-                vec4 before = unpackUnorm4x8(colours[index]);
-                vec4 sample_rgb = unpackUnorm4x8(rgba[pixel]);
-                colours[index] = packUnorm4x8(vec4((before.rgb * w + sample_rgb.rgb) / (w + 1.0), 1.0));
+    // One workgroup sweeps one touched block at a time, so the block and its coordinate are
+    // workgroup-uniform: lavapipe loads them once instead of gathering them per lane.
+    uint count = min(counters.touched, pc.max_blocks);
+    for (uint n = gl_WorkGroupID.x; n < count; n += gl_NumWorkGroups.x) {
+        uint block = touched[n];
+        ivec3 origin = blocks[block].xyz * HEADON_TSDF_BLOCK;
+        for (uint v = gl_LocalInvocationID.x; v < uint(HEADON_TSDF_BLOCK_VOXELS); v += gl_WorkGroupSize.x) {
+            ivec3 voxel = origin + ivec3(v & 7u, (v >> 3) & 7u, v >> 6);
+            vec3 p = rt * ((vec3(voxel) + 0.5) * pc.voxel_size) + t;
+            vec2 uv = f * p.xy / p.z + c;
+            bool inside = all(bvec3(p.z > 0.0, all(greaterThanEqual(uv, vec2(0.0))), all(lessThan(uv, size))));
+            uvec2 q = uvec2(mix(vec2(0.0), uv, bvec2(inside)));
+            uint pixel = q.y * pc.width + q.x;
+            float d = depth[pixel];
+            float sdf = d - p.z;
+            bool update = all(bvec4(inside, d > 0.0, all(bvec2(d >= pc.depth_min, d <= pc.depth_max)),
+                                    sdf >= -pc.truncation));
+            if (update) {
+                uint index = block * uint(HEADON_TSDF_BLOCK_VOXELS) + v;
+                vec2 old = voxels[index];
+                float tsdf = min(1.0, sdf / pc.truncation);
+                float w = old.y;
+                voxels[index] = vec2((old.x * w + tsdf) / (w + 1.0), min(w + 1.0, pc.max_weight));
+                if (WITH_COLOR) {
+                    vec4 before = unpackUnorm4x8(colours[index]);
+                    vec4 sample_rgb = unpackUnorm4x8(rgba[pixel]);
+                    colours[index] = packUnorm4x8(vec4((before.rgb * w + sample_rgb.rgb) / (w + 1.0), 1.0));
+                }
             }
         }
     }
