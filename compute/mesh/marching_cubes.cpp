@@ -17,10 +17,7 @@ using graph::PassContext;
 using graph::PassKind;
 
 struct Clear {
-    BufferHandle counters;
-};
-struct Neighbours {
-    BufferHandle keys, values, tsdf_counters, blocks, neighbours, surface;
+    BufferHandle counters, surface;
 };
 struct Vertices {
     BufferHandle keys, values, tsdf_counters, blocks, voxels, colours, counters, edge_vertex, positions, vertex_colours,
@@ -57,37 +54,22 @@ Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& 
     std::vector<shader::MeshCounters> counters;
     auto ok = gpu_run::run_once(context, pool, [&](graph::FrameGraph& graph) {
         tsdf::VolumeHandles v = volume.import(graph);
-        const gpu::ComputePipeline* neighbours_pipeline =
-            graph.compute_pipeline(passes::storage_buffers_pipeline("mesh/mc_neighbours", 6, sizeof(push)));
         gpu::ComputePipelineDesc vertices_desc = passes::storage_buffers_pipeline("mesh/mc_vertices", 13, sizeof(push));
         vertices_desc.specialization = {color ? 1u : 0u};
         const gpu::ComputePipeline* vertices_pipeline = graph.compute_pipeline(vertices_desc);
         const gpu::ComputePipeline* triangles_pipeline =
             graph.compute_pipeline(passes::storage_buffers_pipeline("mesh/mc_triangles", 11, sizeof(push)));
         BufferHandle table_buffer = graph.upload_new_buffer("mesh.table", table.data(), table.size() * 4);
-        BufferHandle mesh_counters =
-            graph
-                .add_pass<Clear>(
-                    "mesh.clear", PassKind::transfer,
-                    [&](PassBuilder& b, Clear& d) {
-                        d.counters = b.write(b.create_buffer({.size = 16, .name = "mesh.counters"}), Access::transfer_write);
-                    },
-                    [](const Clear& d, PassContext& ctx) { ctx.fill_buffer(d.counters, 0); })
-                .counters;
-        // Each block's seven neighbours, looked up once (mc_neighbours.comp).
-        const auto& nb = graph.add_pass<Neighbours>(
-            "mesh.neighbours", PassKind::compute,
-            [&](PassBuilder& b, Neighbours& d) {
-                d.keys = b.read(v.keys);
-                d.values = b.read(v.values);
-                d.tsdf_counters = b.read(v.counters);
-                d.blocks = b.read(v.blocks);
-                d.neighbours = b.write(b.create_buffer({.size = uint64_t(blocks) * 8 * 4, .name = "mesh.neighbours"}));
-                d.surface = b.write(b.create_buffer({.size = uint64_t(blocks) * 4, .name = "mesh.surface"}));
+        const auto& clear = graph.add_pass<Clear>(
+            "mesh.clear", PassKind::transfer,
+            [&](PassBuilder& b, Clear& d) {
+                d.counters = b.write(b.create_buffer({.size = 16, .name = "mesh.counters"}), Access::transfer_write);
+                d.surface = b.write(b.create_buffer({.size = uint64_t(blocks) * 4, .name = "mesh.surface"}),
+                                    Access::transfer_write);
             },
-            [neighbours_pipeline, push](const Neighbours& d, PassContext& ctx) {
-                ctx.dispatch(neighbours_pipeline, {d.keys, d.values, d.tsdf_counters, d.blocks, d.neighbours, d.surface}, push,
-                             {tsdf::k_strided_groups, 1, 1});
+            [](const Clear& d, PassContext& ctx) {
+                ctx.fill_buffer(d.counters, 0);
+                ctx.fill_buffer(d.surface, 0);
             });
         const auto& vx = graph.add_pass<Vertices>(
             "mesh.vertices", PassKind::compute,
@@ -98,13 +80,13 @@ Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& 
                 d.blocks = b.read(v.blocks);
                 d.voxels = b.read(v.voxels);
                 d.colours = b.read(v.colours);
-                d.counters = b.write(mesh_counters, Access::storage_read_write);
+                d.counters = b.write(clear.counters, Access::storage_read_write);
                 d.edge_vertex = b.write(b.create_buffer({.size = uint64_t(blocks) * 512 * 3 * 4, .name = "mesh.edge_vertex"}));
                 d.positions = b.write(b.create_buffer({.size = uint64_t(max_vertices) * 16, .name = "mesh.positions"}));
                 d.vertex_colours = b.write(b.create_buffer({.size = uint64_t(max_vertices) * 4, .name = "mesh.colours"}));
                 d.vertex_keys = b.write(b.create_buffer({.size = uint64_t(max_vertices) * 16, .name = "mesh.vertex_keys"}));
-                d.neighbours = b.read(nb.neighbours);
-                d.surface = b.write(nb.surface, Access::storage_read_write);
+                d.neighbours = b.write(b.create_buffer({.size = uint64_t(blocks) * 8 * 4, .name = "mesh.neighbours"}));
+                d.surface = b.write(clear.surface, Access::storage_read_write);
             },
             [vertices_pipeline, push](const Vertices& d, PassContext& ctx) {
                 ctx.dispatch(vertices_pipeline,
@@ -124,7 +106,7 @@ Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& 
                 d.counters = b.write(vx.counters, Access::storage_read_write);
                 d.edge_vertex = b.read(vx.edge_vertex);
                 d.triangles = b.write(b.create_buffer({.size = uint64_t(max_triangles) * 16, .name = "mesh.triangles"}));
-                d.neighbours = b.read(nb.neighbours);
+                d.neighbours = b.read(vx.neighbours);
                 d.surface = b.read(vx.surface);
             },
             [triangles_pipeline, push](const Triangles& d, PassContext& ctx) {

@@ -16,14 +16,14 @@ layout(std430, binding = 5) readonly buffer Table { int table[]; };
 layout(std430, binding = 6) buffer Counters { MeshCounters counters; };
 layout(std430, binding = 7) readonly buffer EdgeVertex { uint edge_vertex[]; };
 layout(std430, binding = 8) writeonly buffer Triangles { uvec4 triangles[]; };
-layout(std430, binding = 9) readonly buffer Neighbours { uint neighbours[]; };  // mesh.neighbours
+layout(std430, binding = 9) readonly buffer Neighbours { uint neighbours[]; };  // mesh.vertices
 layout(std430, binding = 10) readonly buffer Surface { uint surface[]; };        // mesh.vertices
 layout(push_constant) uniform PushBlock { MeshPush pc; };
 
 #include "tsdf/hash.glsl"
 
-// Block index of voxel + o (o ∈ {0,1}³) given the voxel's own block: one load from the table of
-// mesh.neighbours, no hash probe.
+// Block index of voxel + o (o ∈ {0,1}³) given the voxel's own block: one load from the table
+// mesh.vertices wrote, no hash probe.
 uint block_at(ivec3 voxel, ivec3 o, uint block) {
     uvec3 d = uvec3(block_of(voxel + o) - block_of(voxel));
     return neighbours[block * 8u + d.x + 2u * d.y + 4u * d.z];

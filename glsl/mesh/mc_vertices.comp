@@ -19,9 +19,12 @@ layout(std430, binding = 7) writeonly buffer EdgeVertex { uint edge_vertex[]; };
 layout(std430, binding = 8) writeonly buffer Positions { vec4 positions[]; };
 layout(std430, binding = 9) writeonly buffer VertexColours { uint vertex_colours[]; };
 layout(std430, binding = 10) writeonly buffer VertexKeys { ivec4 vertex_keys[]; };
-layout(std430, binding = 11) readonly buffer Neighbours { uint neighbours[]; };  // mesh.neighbours
-// 1 where one of the block's edges has a vertex (cleared by mesh.neighbours; lets mesh.triangles skip
-// blocks no triangle can touch).
+// For mesh.triangles: the indices of the blocks at offsets o ∈ {0,1}³ of every block
+// (neighbours[8·block + o.x + 2·o.y + 4·o.z]; HEADON_TSDF_EMPTY where none), so that it reaches a
+// neighbouring block's voxels with one load instead of a hash probe loop per voxel (which on lavapipe
+// every lane of a vector walks whenever one lane needs it); and 1 where one of the block's edges has
+// a vertex (cleared by mesh.clear), so that it skips blocks no triangle can touch.
+layout(std430, binding = 11) writeonly buffer Neighbours { uint neighbours[]; };
 layout(std430, binding = 12) writeonly buffer Surface { uint surface[]; };
 layout(push_constant) uniform PushBlock { MeshPush pc; };
 
@@ -32,7 +35,17 @@ void main() {
     // workgroup-uniform: lavapipe loads them once instead of gathering them per lane.
     uint used = min(tsdf_counters.blocks, uint(pc.max_blocks_hint));
     for (uint block = gl_WorkGroupID.x; block < used; block += gl_NumWorkGroups.x) {
-        ivec3 origin = blocks[block].xyz * 8;
+        ivec3 coordinate = blocks[block].xyz;
+        ivec3 origin = coordinate * 8;
+        // The +x, +y, +z neighbours, looked up once per block (workgroup-uniform).
+        uint next_x = lookup_block(coordinate + ivec3(1, 0, 0), pc.slot_mask);
+        uint next_y = lookup_block(coordinate + ivec3(0, 1, 0), pc.slot_mask);
+        uint next_z = lookup_block(coordinate + ivec3(0, 0, 1), pc.slot_mask);
+        uint lane = gl_LocalInvocationID.x;
+        if (lane < 8u) {
+            ivec3 o = ivec3(lane & 1u, (lane >> 1) & 1u, lane >> 2);
+            neighbours[block * 8u + lane] = lane == 0u ? block : lookup_block(coordinate + o, pc.slot_mask);
+        }
         for (uint v = gl_LocalInvocationID.x; v < 512u; v += gl_WorkGroupSize.x) {
             uint i = block * 512u + v;
             ivec3 voxel = origin + ivec3(v & 7u, (v >> 3) & 7u, v >> 6);
@@ -40,7 +53,8 @@ void main() {
             for (int axis = 0; axis < 3; ++axis) {
                 ivec3 other = voxel;
                 other[axis] += 1;
-                uint other_block = (v >> (3u * uint(axis)) & 7u) == 7u ? neighbours[block * 8u + (1u << uint(axis))] : block;
+                uint next = axis == 0 ? next_x : (axis == 1 ? next_y : next_z);
+                uint other_block = (v >> (3u * uint(axis)) & 7u) == 7u ? next : block;
                 uint other_index = other_block * 512u + local_index(other);
                 vec2 there = other_block == HEADON_TSDF_EMPTY ? vec2(0.0) : voxels[other_index];
                 bool crossing = all(bvec3(here.y >= pc.min_weight, there.y >= pc.min_weight, (here.x < 0.0) != (there.x < 0.0)));
