@@ -1,21 +1,8 @@
 #include "engine/capture/frame_upload.h"
 
-#include <cstring>
+#include "engine/util/pixel_packing.h"
 
 namespace headon::capture {
-
-void FrameUploader::pack_depth(const Image<uint16_t>& depth, std::vector<uint32_t>& words) {
-    words.assign((depth.pixels.size() + 1) / 2, 0);
-    std::memcpy(words.data(), depth.pixels.data(), depth.size_bytes());
-}
-
-void FrameUploader::pack_color(const Image<glm::u8vec3>& rgb, std::vector<uint32_t>& words) {
-    words.resize(rgb.pixels.size());
-    for (size_t i = 0; i < words.size(); ++i) {
-        const glm::u8vec3& c = rgb.pixels[i];
-        words[i] = uint32_t(c.r) | uint32_t(c.g) << 8 | uint32_t(c.b) << 16 | 0xFF000000u;
-    }
-}
 
 Result<FrameUploader> FrameUploader::create(gpu::Context* context, const SourceInfo& info) {
     FrameUploader u;
@@ -44,7 +31,7 @@ Result<UploadedFrame> FrameUploader::add_upload(graph::FrameGraph& graph, const 
         if (d.width != m_info.depth_width || d.height != m_info.depth_height)
             return make_error(m_info.spec + ": depth frame is " + std::to_string(d.width) + "x" + std::to_string(d.height) +
                               ", the stream is " + std::to_string(m_info.depth_width) + "x" + std::to_string(m_info.depth_height));
-        pack_depth(d, m_depth_words);
+        pack_depth_words(d, m_depth_words);
         const size_t bytes = m_depth_words.size() * 4;
         auto target = m_virtual ? graph.import_virtual_buffer("capture.depth", bytes) : graph.import_buffer("capture.depth", m_depth);
         out.depth = graph.add_upload("capture.upload.depth", target, m_depth_words.data(), bytes);
@@ -54,7 +41,7 @@ Result<UploadedFrame> FrameUploader::add_upload(graph::FrameGraph& graph, const 
         if (c.width != m_info.color_width || c.height != m_info.color_height)
             return make_error(m_info.spec + ": colour frame is " + std::to_string(c.width) + "x" + std::to_string(c.height) +
                               ", the stream is " + std::to_string(m_info.color_width) + "x" + std::to_string(m_info.color_height));
-        pack_color(c, m_color_words);
+        pack_rgba_words(c, m_color_words);
         const size_t bytes = m_color_words.size() * 4;
         auto target = m_virtual ? graph.import_virtual_buffer("capture.color", bytes) : graph.import_buffer("capture.color", m_color);
         out.color = graph.add_upload("capture.upload.color", target, m_color_words.data(), bytes);

@@ -30,10 +30,6 @@ public:
     // size differs from the stream's.
     Result<UploadedFrame> add_upload(graph::FrameGraph& graph, const CapturedFrame& frame);
 
-    // The packed bytes (also used by add_upload), for tests and CPU consumers.
-    static void pack_depth(const Image<uint16_t>& depth, std::vector<uint32_t>& words);
-    static void pack_color(const Image<glm::u8vec3>& rgb, std::vector<uint32_t>& words);
-
 private:
     SourceInfo m_info;
     gpu::Buffer m_depth, m_color;

@@ -9,6 +9,7 @@
 #include "compute/depth/depth_upload.h"
 #include "engine/capture/file_source.h"
 #include "engine/capture/frame_upload.h"
+#include "engine/util/pixel_packing.h"
 #include "engine/capture/recorder.h"
 #include "engine/io/image_io.h"
 #include "engine/io/sequence.h"
@@ -139,8 +140,8 @@ TEST(CaptureUpload, PacksLikeTheDepthStageAndAddsLiveUploadPasses) {
         rgb.pixels[i] = glm::u8vec3(uint8_t(i), uint8_t(2 * i), uint8_t(255 - i));
     }
     std::vector<uint32_t> d, c;
-    FrameUploader::pack_depth(depth, d);
-    FrameUploader::pack_color(rgb, c);
+    pack_depth_words(depth, d);  // what add_upload packs
+    pack_rgba_words(rgb, c);
     EXPECT_EQ(d, depth::pack_depth(depth));  // odd pixel count: the padding word matches too
     EXPECT_EQ(c, depth::pack_rgba(rgb));
 
