@@ -52,27 +52,15 @@ Result<std::unique_ptr<RgbdOdometry>> RgbdOdometry::create(gpu::Context& context
 
 Result<OdometryStep> RgbdOdometry::track(const Image<uint16_t>& depth_mm, const Image<glm::u8vec3>* color) {
     auto start = std::chrono::steady_clock::now();
-    if (depth_mm.width != m_intrinsics.width || depth_mm.height != m_intrinsics.height)
-        return make_error("odometry: depth frame is " + std::to_string(depth_mm.width) + "×" +
-                          std::to_string(depth_mm.height) + ", the camera is " + std::to_string(m_intrinsics.width) +
-                          "×" + std::to_string(m_intrinsics.height));
-    if (m_with_color && (!color || color->width != depth_mm.width || color->height != depth_mm.height))
-        return make_error("odometry: colour frame missing or of a different size than depth");
 
     const int frame_slot = m_has_reference ? 1 - m_reference_slot : m_reference_slot;
     const glm::dmat4 guess = m_params.mode == ReferenceMode::keyframe ? m_last_reference_from_frame : glm::dmat4(1.0);
     shader::IcpState state_out{};
 
     graph::FrameGraph graph(&m_context, &m_pool);
-    std::vector<uint32_t> raw = depth::pack_depth(depth_mm);
-    depth::DepthInput input;
-    input.intrinsics = m_intrinsics;
-    input.raw_depth = graph.upload_new_buffer("odometry.raw_depth", raw.data(), raw.size() * 4);
-    std::vector<uint32_t> rgba;
-    if (m_with_color) {
-        rgba = depth::pack_rgba(*color);
-        input.color_rgba = graph.upload_new_buffer("odometry.color", rgba.data(), rgba.size() * 4);
-    }
+    auto uploaded = depth::add_frame_upload(graph, m_intrinsics, depth_mm, color, m_with_color, "odometry", "odometry");
+    if (!uploaded) return uploaded.error();
+    const depth::DepthInput& input = *uploaded;
     depth::DepthPyramid frame_storage = m_slots[frame_slot].import(graph);
     depth::DepthPyramid frame = depth::add_depth_preprocessing(graph, input, m_params.depth, &frame_storage);
     if (m_has_reference) {

@@ -39,26 +39,14 @@ Result<std::unique_ptr<ModelTracker>> ModelTracker::create(gpu::Context& context
 
 Result<icp::OdometryStep> ModelTracker::track(const Image<uint16_t>& depth_mm, const Image<glm::u8vec3>* color) {
     const auto start = std::chrono::steady_clock::now();
-    if (depth_mm.width != m_intrinsics.width || depth_mm.height != m_intrinsics.height)
-        return make_error("frame-to-model: depth frame is " + std::to_string(depth_mm.width) + "×" +
-                          std::to_string(depth_mm.height) + ", the camera is " + std::to_string(m_intrinsics.width) +
-                          "×" + std::to_string(m_intrinsics.height));
     const bool fuse_color = m_params.tsdf.color;
-    if (fuse_color && (!color || color->width != depth_mm.width || color->height != depth_mm.height))
-        return make_error("frame-to-model: colour frame missing or of a different size than depth");
 
     shader::IcpState state_out = icp::make_state(glm::mat4(1.0f));
     const bool tracking = m_frame > 0;
     graph::FrameGraph graph(&m_context, &m_pool);
-    std::vector<uint32_t> raw = depth::pack_depth(depth_mm);
-    depth::DepthInput input;
-    input.intrinsics = m_intrinsics;
-    input.raw_depth = graph.upload_new_buffer("fusion.raw_depth", raw.data(), raw.size() * 4);
-    std::vector<uint32_t> rgba;
-    if (fuse_color) {
-        rgba = depth::pack_rgba(*color);
-        input.color_rgba = graph.upload_new_buffer("fusion.color", rgba.data(), rgba.size() * 4);
-    }
+    auto uploaded = depth::add_frame_upload(graph, m_intrinsics, depth_mm, color, fuse_color, "frame-to-model", "fusion");
+    if (!uploaded) return uploaded.error();
+    const depth::DepthInput& input = *uploaded;
     depth::DepthParams frame_params = m_params.depth;
     depth::DepthPyramid frame = depth::add_depth_preprocessing(graph, input, frame_params);
     VolumeHandles volume = m_volume.import(graph);
