@@ -16,18 +16,9 @@
 #include "apps/headon/gpu_setup.h"
 #include "engine/capture/frame_upload.h"
 #include "engine/io/atomic_file.h"
+#include "engine/util/statistics.h"
 
 namespace headon::cli {
-namespace {
-
-double quantile(std::vector<double> v, double q) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, size_t(std::ceil(q * double(v.size())) - 1))];
-}
-
-}  // namespace
-
 int run_bench_capture(Args& args) {
     auto json_path = args.value("--json");
     const std::string dir = args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");
@@ -95,7 +86,7 @@ int run_bench_capture(Args& args) {
     std::printf("\ncapture → GPU latency, %zu frames of 640x480 RGB-D at 30 Hz from %s (ms)\n", total.size(), dir.c_str());
     std::printf("  %-44s %8s %8s %8s\n", "", "median", "p99", "max");
     auto row = [](const char* name, const std::vector<double>& v) {
-        std::printf("  %-44s %8.2f %8.2f %8.2f\n", name, quantile(v, 0.5), quantile(v, 0.99), quantile(v, 1.0));
+        std::printf("  %-44s %8.2f %8.2f %8.2f\n", name, median(v), quantile(v, 0.99), quantile(v, 1.0));
     };
     row("arrival → upload done (total)", total);
     row("  arrival → queued (read + decode + pairing)", decode);
@@ -106,10 +97,10 @@ int run_bench_capture(Args& args) {
                 (unsigned long long)stats.dropped, (unsigned long long)stats.unpaired);
     if (json_path) {
         nlohmann::json j = {{"device", gpu->info().name}, {"sequence", dir}, {"frames", total.size()},
-                            {"latency_median_ms", quantile(total, 0.5)}, {"latency_p99_ms", quantile(total, 0.99)},
-                            {"latency_max_ms", quantile(total, 1.0)}, {"decode_median_ms", quantile(decode, 0.5)},
-                            {"queue_wait_median_ms", quantile(wait, 0.5)}, {"upload_median_ms", quantile(upload, 0.5)},
-                            {"upload_gpu_median_ms", quantile(gpu_ms, 0.5)}, {"dropped", stats.dropped}, {"unpaired", stats.unpaired},
+                            {"latency_median_ms", median(total)}, {"latency_p99_ms", quantile(total, 0.99)},
+                            {"latency_max_ms", quantile(total, 1.0)}, {"decode_median_ms", median(decode)},
+                            {"queue_wait_median_ms", median(wait)}, {"upload_median_ms", median(upload)},
+                            {"upload_gpu_median_ms", median(gpu_ms)}, {"dropped", stats.dropped}, {"unpaired", stats.unpaired},
                             {"delivered", stats.delivered}};
         if (auto ok = io::write_file_atomic(*json_path, j.dump(2) + "\n"); !ok) {
             std::fprintf(stderr, "headon bench --capture: %s\n", ok.error().reason.c_str());

@@ -22,16 +22,11 @@
 #include "compute/icp/odometry.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/seven_scenes.h"
+#include "engine/util/statistics.h"
 
 namespace headon::cli {
 
 namespace {
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
 
 struct Peer {
     std::string name;

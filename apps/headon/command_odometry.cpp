@@ -19,6 +19,7 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/rgbd_source.h"
 #include "engine/io/tum_trajectory.h"
+#include "engine/util/statistics.h"
 
 namespace headon::cli {
 
@@ -40,12 +41,6 @@ void print_odometry_help() {
         "                        7-Scenes: frame id / 30 Hz)\n"
         "  --bilateral-radius R  depth filter window (2R+1)², 0 = no smoothing (default 0, see docs/accuracy.md)\n"
         "  --device D --validation");
-}
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0;
-    std::nth_element(values.begin(), values.begin() + long(values.size() / 2), values.end());
-    return values[values.size() / 2];
 }
 
 }  // namespace
@@ -134,8 +129,6 @@ int run_odometry(Args& args) {
             tsdf::ModelTrackerParams tracker_params{.depth = params.depth, .icp = params.icp};
             tracker_params.tsdf.voxel_size_m = float(voxel);
             tracker_params.tsdf.max_blocks = uint32_t(std::max(max_blocks, 0));
-            tracker_params.tsdf.depth_min_m = params.depth.depth_min_m;
-            tracker_params.tsdf.depth_max_m = params.depth.depth_max_m;
             auto created = tsdf::ModelTracker::create(*gpu, (*source)->intrinsics(), tracker_params, with_color,
                                                       frame->camera_to_world.value_or(glm::dmat4(1.0)));
             if (!created) {

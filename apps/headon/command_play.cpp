@@ -16,18 +16,9 @@
 #include "apps/headon/play_window.h"
 #include "engine/capture/frame_queue.h"
 #include "engine/io/atomic_file.h"
+#include "engine/util/statistics.h"
 
 namespace headon::cli {
-namespace {
-
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, size_t(std::floor(p * double(v.size() - 1) + 0.5)))];
-}
-
-}  // namespace
-
 int run_play(Args& args) {
     const bool realtime = args.flag("--realtime");
     const bool show = args.flag("--show");
@@ -102,25 +93,25 @@ int run_play(Args& args) {
     const capture::FrameQueueStats stats = queue.stats();
     std::vector<double> intervals;
     for (size_t i = 1; i < timestamps.size(); ++i) intervals.push_back(double(timestamps[i] - timestamps[i - 1]));
-    const double median = percentile(intervals, 0.5);
+    const double median_us = median(intervals);
     double mean = 0, var = 0, max_dev = 0;
     uint64_t missing = 0;
     for (double v : intervals) mean += v / double(intervals.size());
     for (double v : intervals) {
         var += (v - mean) * (v - mean) / double(intervals.size());
-        max_dev = std::max(max_dev, std::abs(v - median));
-        if (median > 0 && v > 1.5 * median) missing += uint64_t(std::llround(v / median)) - 1;
+        max_dev = std::max(max_dev, std::abs(v - median_us));
+        if (median_us > 0 && v > 1.5 * median_us) missing += uint64_t(std::llround(v / median_us)) - 1;
     }
     const double duration_s = timestamps.size() > 1 ? double(timestamps.back() - timestamps.front()) * 1e-6 : 0;
     const double rate = duration_s > 0 ? double(timestamps.size() - 1) / duration_s : 0;
     std::printf("%s: %zu frames over %.3f s, %.3f Hz (%s%s%s)\n", dir->c_str(), timestamps.size(), duration_s, rate,
                 info.has_color ? "colour" : "", info.has_color && info.has_depth ? " + " : "", info.has_depth ? "depth" : "");
-    std::printf("  frame interval: median %.1f us, jitter (std dev) %.1f us, max deviation %.1f us\n", median, std::sqrt(var), max_dev);
+    std::printf("  frame interval: median %.1f us, jitter (std dev) %.1f us, max deviation %.1f us\n", median_us, std::sqrt(var), max_dev);
     std::printf("  gaps: %llu frames missing by the timestamps\n", (unsigned long long)missing);
     std::printf("  playback (%s): delivered %llu, dropped %llu, unpaired %llu, max colour-depth gap %llu us, "
                 "wait arrival->consumer median %.2f ms\n",
                 realtime ? "real time" : "as fast as possible", (unsigned long long)stats.delivered, (unsigned long long)stats.dropped,
-                (unsigned long long)stats.unpaired, (unsigned long long)stats.max_pair_gap_seen_us, percentile(wait_ms, 0.5));
+                (unsigned long long)stats.unpaired, (unsigned long long)stats.max_pair_gap_seen_us, median(wait_ms));
     if (window) std::printf("  shown in a window: %llu frames\n", (unsigned long long)window->shown());
     if (reference)
         std::printf("  compared with %s: %llu frames; mismatched depth %llu, colour %llu, timestamps %llu%s\n", compare->c_str(),
@@ -129,7 +120,7 @@ int run_play(Args& args) {
     const uint64_t mismatches = depth_mismatch + color_mismatch + time_mismatch + (reference_short ? 1 : 0);
     if (json_path) {
         nlohmann::json j = {{"sequence", *dir}, {"frames", timestamps.size()}, {"duration_s", duration_s}, {"rate_hz", rate},
-                            {"interval_median_us", median}, {"jitter_us", std::sqrt(var)}, {"max_interval_deviation_us", max_dev},
+                            {"interval_median_us", median_us}, {"jitter_us", std::sqrt(var)}, {"max_interval_deviation_us", max_dev},
                             {"missing_frames", missing}, {"dropped", stats.dropped}, {"unpaired", stats.unpaired},
                             {"realtime", realtime}};
         if (reference) {

@@ -11,19 +11,9 @@
 #include <glm/matrix.hpp>
 #include <opencv2/core.hpp>
 
+#include "engine/util/rotation.h"
+
 namespace headon::eval {
-namespace {
-
-// Rotation angle of a rotation matrix. atan2(|axis·2 sinθ|, 2 cosθ) instead of acos((tr − 1)/2):
-// acos loses half the digits near 0, where odometry errors live.
-double rotation_angle_rad(const glm::dmat3& r) {
-    const double sin2 = glm::length(glm::dvec3(r[1][2] - r[2][1], r[2][0] - r[0][2], r[0][1] - r[1][0]));
-    const double cos2 = r[0][0] + r[1][1] + r[2][2] - 1.0;
-    return std::atan2(sin2, cos2);
-}
-
-}  // namespace
-
 glm::dmat4 align_rigid(const std::vector<glm::dvec3>& from, const std::vector<glm::dvec3>& to) {
     const size_t n = std::min(from.size(), to.size());
     if (n == 0) return glm::dmat4(1.0);

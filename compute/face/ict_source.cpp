@@ -15,6 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/util/quoted.h"
+
 extern char** environ;
 
 namespace headon::face {
@@ -22,8 +24,6 @@ namespace headon::face {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
 
 Result<std::string> read_text(const fs::path& path, const char* what) {
     std::ifstream in(path, std::ios::binary);

@@ -6,15 +6,11 @@
 
 #include "compute/depth/depth_upload.h"
 #include "compute/icp/icp_passes.h"
+#include "engine/util/rotation.h"
 
 namespace headon::icp {
 
 namespace {
-
-double rotation_deg(const glm::dmat4& m) {
-    double c = std::clamp((m[0][0] + m[1][1] + m[2][2] - 1.0) / 2.0, -1.0, 1.0);
-    return std::acos(c) * 180.0 / M_PI;
-}
 
 struct StateUpload {
     graph::BufferHandle state;
@@ -93,7 +89,7 @@ Result<OdometryStep> RgbdOdometry::track(const Image<uint16_t>& depth_mm, const 
             if (m_reference_inliers <= 0) m_reference_inliers = state_out.inliers;
             switch_reference = state_out.inliers < m_params.keyframe_min_overlap * m_reference_inliers ||
                                glm::length(glm::dvec3(step.reference_from_frame[3])) > m_params.keyframe_max_translation_m ||
-                               rotation_deg(step.reference_from_frame) > m_params.keyframe_max_rotation_deg;
+                               rotation_angle_deg(step.reference_from_frame) > m_params.keyframe_max_rotation_deg;
         }
         if (switch_reference) {
             m_reference_slot = frame_slot;

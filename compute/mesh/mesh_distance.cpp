@@ -6,6 +6,8 @@
 
 #include <nanoflann.hpp>
 
+#include "engine/util/statistics.h"
+
 namespace headon::mesh {
 
 namespace {
@@ -99,12 +101,8 @@ DistanceStats distance_stats(std::vector<double> distances) {
     DistanceStats s;
     s.count = distances.size();
     if (distances.empty()) return s;
-    double sum = 0;
-    for (double d : distances) sum += d;
-    s.mean = sum / double(distances.size());
-    const size_t rank = size_t(std::ceil(0.95 * double(distances.size()))) - 1;
-    std::nth_element(distances.begin(), distances.begin() + rank, distances.end());
-    s.p95 = distances[rank];
+    s.mean = mean(distances);
+    s.p95 = quantile(distances, 0.95);
     s.max = *std::max_element(distances.begin(), distances.end());
     return s;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "compute/raster/sh_lighting.h"
+
 namespace headon::raster::reference {
 
 RaycastImage RaycastImage::empty(const Intrinsics& k) {
@@ -81,9 +83,10 @@ glm::dvec4 sample_bilinear(const Image<glm::u8vec4>& texture, glm::dvec2 uv) {
 }
 
 glm::dvec3 sh_irradiance(const std::array<glm::dvec3, 9>& c, const glm::dvec3& n) {
-    return c[0] * 0.282095 + c[1] * (0.488603 * n.y) + c[2] * (0.488603 * n.z) + c[3] * (0.488603 * n.x) +
-           c[4] * (1.092548 * n.x * n.y) + c[5] * (1.092548 * n.y * n.z) + c[6] * (0.315392 * (3 * n.z * n.z - 1)) +
-           c[7] * (1.092548 * n.x * n.z) + c[8] * (0.546274 * (n.x * n.x - n.y * n.y));
+    const std::array<double, 9> y = sh_basis(n);
+    glm::dvec3 e(0);
+    for (size_t b = 0; b < 9; ++b) e += c[b] * y[b];
+    return e;
 }
 
 glm::dvec3 shade_textured(const Image<glm::u8vec4>& texture, std::span<const glm::dvec2> uvs, const glm::uvec3& tri,

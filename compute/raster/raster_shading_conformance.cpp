@@ -9,8 +9,10 @@
 #include "common/raster_interface.h"
 #include "compute/common/gpu_run.h"
 #include "compute/raster/raster_conformance.h"
+#include "compute/raster/sh_lighting.h"
 #include "compute/raster/synthetic_mesh.h"
 #include "compute/raster/texture.h"
+#include "engine/util/pixel_packing.h"
 
 namespace headon::raster {
 
@@ -36,17 +38,8 @@ Image<glm::u8vec4> pattern(int w, int h, double px, double py) {
 // two directional lights), so every coefficient is non-zero.
 std::array<glm::dvec3, 9> lighting() {
     std::array<glm::dvec3, 9> c{};
-    auto add = [&](glm::dvec3 d, glm::dvec3 colour) {
-        d = glm::normalize(d);
-        const double a0 = M_PI, a1 = 2 * M_PI / 3, a2 = M_PI / 4;
-        const double y[9] = {0.282095, 0.488603 * d.y, 0.488603 * d.z, 0.488603 * d.x, 1.092548 * d.x * d.y,
-                             1.092548 * d.y * d.z, 0.315392 * (3 * d.z * d.z - 1), 1.092548 * d.x * d.z,
-                             0.546274 * (d.x * d.x - d.y * d.y)};
-        const double a[9] = {a0, a1, a1, a1, a2, a2, a2, a2, a2};
-        for (int b = 0; b < 9; ++b) c[size_t(b)] += colour * (a[b] * y[b]);
-    };
-    add({-0.4, -0.6, -0.7}, {0.75, 0.7, 0.65});
-    add({0.8, 0.1, -0.5}, {0.2, 0.25, 0.3});
+    add_directional_light(c, {-0.4, -0.6, -0.7}, {0.75, 0.7, 0.65});
+    add_directional_light(c, {0.8, 0.1, -0.5}, {0.2, 0.25, 0.3});
     c[0] += glm::dvec3(0.5, 0.5, 0.55);  // ambient
     return c;
 }
@@ -140,7 +133,7 @@ Check check_raster_shading(gpu::Context& context, graph::TransientPool& pool) {
                                                                   on_sphere ? uvs_sphere : uvs_grid, glm::uvec3(t),
                                                                   ref.barycentric[px], ref.normal[px], sh);
             const uint32_t c = gpu.colour[px];
-            const glm::dvec3 got(double(c & 0xff) / 255.0, double((c >> 8) & 0xff) / 255.0, double((c >> 16) & 0xff) / 255.0);
+            const glm::dvec3 got = unpack_rgb_unit(c);
             const glm::dvec3 d = glm::abs(got - expected);
             error.add(std::max(d.x, std::max(d.y, d.z)));
             ++compared;

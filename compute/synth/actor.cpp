@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "compute/raster/sh_lighting.h"
 #include "compute/synth/random.h"
 
 namespace headon::synth {
@@ -22,16 +23,6 @@ glm::dvec3 palette(std::initializer_list<glm::dvec3> colours, double t) {
 nlohmann::json vec(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
 }  // namespace
-
-void add_directional_light(std::array<glm::dvec3, 9>& sh, glm::dvec3 d, glm::dvec3 colour) {
-    d = glm::normalize(d);
-    const double a0 = M_PI, a1 = 2.0 * M_PI / 3.0, a2 = M_PI / 4.0;
-    const double y[9] = {0.282095, 0.488603 * d.y, 0.488603 * d.z, 0.488603 * d.x, 1.092548 * d.x * d.y,
-                         1.092548 * d.y * d.z, 0.315392 * (3 * d.z * d.z - 1), 1.092548 * d.x * d.z,
-                         0.546274 * (d.x * d.x - d.y * d.y)};
-    const double a[9] = {a0, a1, a1, a1, a2, a2, a2, a2, a2};
-    for (size_t b = 0; b < 9; ++b) sh[b] += colour * (a[b] * y[b]);
-}
 
 Actor make_actor(uint64_t seed, uint32_t identity_count) {
     Actor actor;
@@ -96,8 +87,8 @@ Actor make_actor(uint64_t seed, uint32_t identity_count) {
         glm::normalize(glm::dvec3(side * light.uniform(0.2, 0.7), -light.uniform(0.3, 0.8), -1.0));
     const double warmth = light.uniform(-0.05, 0.08);
     const double key = light.uniform(0.55, 0.75);
-    add_directional_light(actor.lighting, actor.key_light_direction, key * glm::dvec3(1.0 + warmth, 1.0, 1.0 - warmth));
-    add_directional_light(actor.lighting, glm::dvec3(-side * 0.8, -0.1, -0.6), light.uniform(0.12, 0.25) * glm::dvec3(0.95, 1.0, 1.05));
+    raster::add_directional_light(actor.lighting, actor.key_light_direction, key * glm::dvec3(1.0 + warmth, 1.0, 1.0 - warmth));
+    raster::add_directional_light(actor.lighting, glm::dvec3(-side * 0.8, -0.1, -0.6), light.uniform(0.12, 0.25) * glm::dvec3(0.95, 1.0, 1.05));
     const double ambient = light.uniform(0.25, 0.4);
     actor.lighting[0] += glm::dvec3(ambient / 0.282095);  // irradiance `ambient` at every normal
     return actor;

@@ -72,10 +72,6 @@ struct Actor {
 // Draws the actor for `seed` (any 64-bit value). identity_count: the face model's.
 Actor make_actor(uint64_t seed, uint32_t identity_count);
 
-// SH irradiance coefficients of a directional light (towards the light, unit) of colour
-// `colour`: the clamped-cosine lobe convolved into bands 0–2 (Ramamoorthi & Hanrahan 2001).
-void add_directional_light(std::array<glm::dvec3, 9>& sh, glm::dvec3 direction, glm::dvec3 colour);
-
 nlohmann::json actor_json(const Actor& actor);
 
 }  // namespace headon::synth

@@ -18,6 +18,7 @@
 #include "compute/synth/textures.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/mesh_file.h"
+#include "engine/io/sequence_json.h"
 #include "engine/io/sequence_writer.h"
 
 namespace headon::synth {
@@ -27,11 +28,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
-nlohmann::json rows(const glm::dmat4& m) {
-    nlohmann::json out = nlohmann::json::array();
-    for (int r = 0; r < 4; ++r) out.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});
-    return out;
-}
 nlohmann::json vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 nlohmann::json vec2(const glm::dvec2& v) { return {v.x, v.y}; }
 
@@ -246,7 +242,7 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
         std::vector<glm::dvec2> landmarks_2d, pupils_2d;
         if (state.actor) {
             gt.head_pose = io::HeadPose{.camera = "depth", .head_to_camera = frame.bones.head};
-            gt.extra["torso_pose"] = {{"camera", "depth"}, {"torso_to_camera", rows(state.torso_to_camera)}};
+            gt.extra["torso_pose"] = {{"camera", "depth"}, {"torso_to_camera", io::rigid_rows_json(state.torso_to_camera)}};
             gt.extra["expression"] = state.expression;
             nlohmann::json gaze_json = {{"yaw_deg", state.gaze_yaw_deg}, {"pitch_deg", state.gaze_pitch_deg}};
             if (state.gaze_class >= 0) gaze_json["class"] = state.gaze_class;

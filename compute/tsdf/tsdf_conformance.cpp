@@ -9,6 +9,7 @@
 #include "compute/icp/icp_passes.h"
 #include "compute/tsdf/tsdf_reference.h"
 #include "compute/tsdf/tsdf_volume.h"
+#include "engine/util/pixel_packing.h"
 
 namespace headon::tsdf {
 
@@ -124,7 +125,7 @@ std::vector<Check> check_tsdf_kernels(gpu::Context& context, graph::TransientPoo
             tsdf_err.add(std::max(std::abs(double(g.x) - r.tsdf), std::abs(double(g.y) - r.weight)));
             if (r.weight > 0 && !snapshot.colours.empty()) {
                 const uint32_t c = snapshot.colours[size_t(i) * 512 + v];
-                const glm::dvec3 gc = glm::dvec3(c & 255u, (c >> 8) & 255u, (c >> 16) & 255u) / 255.0;
+                const glm::dvec3 gc = unpack_rgb_unit(c);
                 const glm::dvec3 d = glm::abs(gc - r.rgb);
                 colour_err.add(std::max(d.x, std::max(d.y, d.z)));
             }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/tsdf_interface.h"
+#include "engine/util/pixel_packing.h"
 
 namespace headon::tsdf::reference {
 
@@ -380,7 +381,7 @@ Volume from_snapshot(const VolumeSnapshot& s, const TsdfParams& params) {
             block->voxels[v].weight = value.y;
             if (!s.colours.empty()) {
                 const uint32_t c = s.colours[size_t(i) * 512 + v];
-                block->voxels[v].rgb = glm::dvec3(c & 255u, (c >> 8) & 255u, (c >> 16) & 255u) / 255.0;
+                block->voxels[v].rgb = unpack_rgb_unit(c);
             }
         }
         volume.blocks[glm::ivec3(s.blocks[i])] = std::move(block);

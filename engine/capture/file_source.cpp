@@ -10,11 +10,10 @@
 #include "engine/io/image_write.h"
 #include "engine/io/import/importer.h"
 #include "engine/io/sequence.h"
+#include "engine/util/quoted.h"
 
 namespace headon::capture {
 namespace {
-
-std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }
 
 // One decoded frame of a file.
 struct FileFrame {

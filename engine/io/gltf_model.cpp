@@ -3,6 +3,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "engine/util/quoted.h"
+
 namespace headon::io::gltf {
 
 size_t component_bytes(ComponentType type) {
@@ -92,7 +94,7 @@ tinygltf::Value to_value(const nlohmann::json& json) {
 }
 
 Result<tinygltf::Model> read_glb(const std::filesystem::path& path) {
-    const std::string name = "'" + path.string() + "'";
+    const std::string name = quoted(path);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return make_error("glTF file " + name + " does not exist");
     tinygltf::TinyGLTF loader;

@@ -11,10 +11,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "engine/util/quoted.h"
+
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 // The file is read here rather than by cv::imread so that "missing", "unreadable" and "corrupt"
 // get different messages: imread answers all three with the same empty Mat.

@@ -12,10 +12,10 @@
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
 
+#include "engine/util/quoted.h"
+
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 uint32_t big_endian(const unsigned char* p, int bytes) {
     uint32_t v = 0;

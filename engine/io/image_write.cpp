@@ -15,10 +15,10 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "engine/util/quoted.h"
+
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 void remove_quietly(const std::filesystem::path& path) {
     std::error_code ec;

@@ -4,11 +4,10 @@
 
 #include "engine/io/sequence.h"
 #include "engine/io/seven_scenes.h"
+#include "engine/util/quoted.h"
 
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 class SevenScenesSource final : public RgbdSource {
 public:

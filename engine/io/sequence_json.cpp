@@ -7,6 +7,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "engine/util/quoted.h"
+
 namespace headon::io {
 namespace {
 
@@ -16,7 +18,6 @@ using nlohmann::ordered_json;
 constexpr const char* kSequenceFormat = "headon-sequence";
 constexpr const char* kGroundTruthFormat = "headon-groundtruth";
 
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 // Error context: the file, and a field path built as the parser descends ("frames[3].color").
 class Fields {
@@ -109,11 +110,7 @@ Result<glm::dmat4> parse_rigid(const Fields& f, const json& value, const std::st
     return m;
 }
 
-ordered_json rigid_to_json(const glm::dmat4& m) {
-    ordered_json rows = ordered_json::array();
-    for (int row = 0; row < 4; ++row) rows.push_back({m[0][row], m[1][row], m[2][row], m[3][row]});
-    return rows;
-}
+ordered_json rigid_to_json(const glm::dmat4& m) { return ordered_json(rigid_rows_json(m)); }
 
 Result<CameraCalibration> parse_calibration(const Fields& f, const json& value, const std::string& field, int width,
                                             int height) {
@@ -461,6 +458,17 @@ ordered_json head_pose_to_json(const HeadPose& pose) {
 }
 
 }  // namespace
+
+nlohmann::json rigid_rows_json(const glm::dmat4& m) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int row = 0; row < 4; ++row) rows.push_back({m[0][row], m[1][row], m[2][row], m[3][row]});
+    return rows;
+}
+
+Result<glm::dmat4> parse_rigid_rows(const nlohmann::json& rows, const std::filesystem::path& file,
+                                    const std::string& field) {
+    return parse_rigid(Fields(file), rows, field);
+}
 
 std::string rigid_transform_problem(const glm::dmat4& m) {
     for (int c = 0; c < 4; ++c)

@@ -33,4 +33,11 @@ Result<void> validate_sequence_info(const SequenceInfo& info, const std::filesys
 // (7-Scenes' float poses are off by ~1e-4). Empty string when it is, else what is wrong.
 std::string rigid_transform_problem(const glm::dmat4& m);
 
+// A 4×4 transform as 4 rows of 4 numbers (row-major, as one reads a matrix), the layout of every
+// matrix in these files, extras such as the studio's torso_pose included. Parsing checks the layout
+// and rigid_transform_problem; errors name `file` and `field`.
+nlohmann::json rigid_rows_json(const glm::dmat4& m);
+Result<glm::dmat4> parse_rigid_rows(const nlohmann::json& rows, const std::filesystem::path& file,
+                                    const std::string& field);
+
 }  // namespace headon::io

@@ -8,11 +8,10 @@
 #include "engine/io/image_write.h"
 #include "engine/io/sequence.h"
 #include "engine/io/sequence_json.h"
+#include "engine/util/quoted.h"
 
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 Result<std::string> read_text(const std::filesystem::path& path) {
     std::error_code ec;

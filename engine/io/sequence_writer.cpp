@@ -10,11 +10,10 @@
 #include "engine/io/image_probe.h"
 #include "engine/io/image_write.h"
 #include "engine/io/sequence_json.h"
+#include "engine/util/quoted.h"
 
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 std::string frame_name(size_t index) {
     char name[32];

@@ -13,38 +13,11 @@
 #include <glm/geometric.hpp>
 
 #include "engine/io/image_io.h"
+#include "engine/io/number_lines.h"
+#include "engine/util/quoted.h"
 
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
-
-// All whitespace-separated numbers of a small text file. Parsed with from_chars so the locale
-// cannot turn "0.5" into 0; a token that is not a finite number is an error naming file and line.
-Result<std::vector<double>> read_numbers(const std::filesystem::path& path, const char* what) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        return make_error(std::string(what) + " " + quoted(path) + ": no such file");
-    std::ifstream in(path);
-    if (!in) return make_error(std::string(what) + " " + quoted(path) + ": cannot open for reading");
-    std::vector<double> numbers;
-    std::string line;
-    for (int line_number = 1; std::getline(in, line); ++line_number) {
-        std::istringstream tokens(line);
-        std::string token;
-        while (tokens >> token) {
-            double value = 0;
-            const char* end = token.data() + token.size();
-            const auto [ptr, err] = std::from_chars(token.data(), end, value);
-            if (err != std::errc() || ptr != end || !std::isfinite(value))
-                return make_error(std::string(what) + " " + quoted(path) + ", line " + std::to_string(line_number) +
-                                  ": '" + token + "' is not a finite number");
-            numbers.push_back(value);
-        }
-    }
-    if (in.bad()) return make_error(std::string(what) + " " + quoted(path) + ": read error");
-    return numbers;
-}
 
 std::filesystem::path frame_file(const SevenScenesSequence& sequence, int frame_id, const char* suffix) {
     char name[64];

@@ -12,10 +12,10 @@
 #include <glm/ext/matrix_double3x3.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "engine/util/quoted.h"
+
 namespace headon::io {
 namespace {
-
-std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 void append_number(std::string& out, double value) {
     char buffer[64];

@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "compute/icp/icp_reference.h"
+#include "engine/util/rotation.h"
 
 namespace headon::icp::reference {
 namespace {
@@ -95,8 +96,7 @@ glm::dmat4 make_pose(double angle_rad, glm::dvec3 axis, glm::dvec3 t) {
 }
 
 double rotation_error(const glm::dmat4& a, const glm::dmat4& b) {
-    const glm::dmat3 e = glm::transpose(glm::dmat3(a)) * glm::dmat3(b);
-    return std::acos(std::clamp((e[0][0] + e[1][1] + e[2][2] - 1) / 2, -1.0, 1.0));
+    return rotation_angle_rad(glm::transpose(glm::dmat3(a)) * glm::dmat3(b));
 }
 
 double translation_error(const glm::dmat4& a, const glm::dmat4& b) {

@@ -23,7 +23,6 @@
 namespace headon::io {
 namespace {
 
-using import::quoted;
 
 constexpr int kDefaultFrameOffset = 3;
 constexpr const char* kAnglesConvention =
@@ -128,7 +127,7 @@ Result<std::unique_ptr<Importer>> open_biwi_importer(const std::filesystem::path
     DepthStream depth;
     if (auto ok = import::stream_size_from(depth_files.front(), depth.width, depth.height); !ok) return ok.error();
     const auto k_path = *frames_dir / "depth_intrinsics_fx_fy_cx_cy.txt";
-    auto k_lines = import::read_number_lines(k_path, "Biwi depth intrinsics");
+    auto k_lines = read_number_lines(k_path, "Biwi depth intrinsics");
     if (!k_lines) return k_lines.error();
     std::vector<double> k;
     for (const auto& l : *k_lines) k.insert(k.end(), l.numbers.begin(), l.numbers.end());

@@ -46,36 +46,6 @@ void apply_color_override(SequenceInfo& info, const ImportOptions& options, std:
     notes.push_back("colour intrinsics from --color-intrinsics");
 }
 
-Result<std::vector<NumberLine>> read_number_lines(const std::filesystem::path& path, const char* what) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec))
-        return make_error(std::string(what) + " " + quoted(path) + ": no such file");
-    std::ifstream in(path);
-    if (!in) return make_error(std::string(what) + " " + quoted(path) + ": cannot open for reading");
-    std::vector<NumberLine> lines;
-    std::string text;
-    for (int number = 1; std::getline(in, text); ++number) {
-        const size_t first = text.find_first_not_of(" \t\r");
-        if (first == std::string::npos || text[first] == '#') continue;
-        NumberLine line;
-        line.line = number;
-        std::istringstream tokens(text);
-        std::string token;
-        while (tokens >> token) {
-            double value = 0;
-            const char* end = token.data() + token.size();
-            const auto [ptr, err] = std::from_chars(token.data(), end, value);
-            if (err != std::errc() || ptr != end || !std::isfinite(value))
-                return make_error(std::string(what) + " " + quoted(path) + ", line " + std::to_string(number) + ": '" +
-                                  token + "' is not a finite number");
-            line.numbers.push_back(value);
-        }
-        lines.push_back(std::move(line));
-    }
-    if (in.bad()) return make_error(std::string(what) + " " + quoted(path) + ": read error");
-    return lines;
-}
-
 std::vector<std::filesystem::path> list_files(const std::filesystem::path& dir, const std::vector<std::string>& extensions) {
     std::vector<std::filesystem::path> files;
     std::error_code ec;

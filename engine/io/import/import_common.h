@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "engine/io/import/importer.h"
+#include "engine/io/number_lines.h"
+#include "engine/util/quoted.h"
 
 namespace headon::io::import {
-
-inline std::string quoted(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
 
 // An importer whose frames are known up front (file paths, cheap to hold); max_frames applied here.
 class ListImporter : public Importer {
@@ -33,14 +33,6 @@ CameraCalibration integer_centre_calibration(double fx, double fy, double cx, do
 
 // Applies ImportOptions::color_intrinsics to the colour stream (if there is one).
 void apply_color_override(SequenceInfo& info, const ImportOptions& options, std::vector<std::string>& notes);
-
-// Numbers per line of a text file; blank lines and lines starting with '#' are skipped. Parsed
-// with from_chars (locale-proof). Errors name the file and the line.
-struct NumberLine {
-    int line = 0;
-    std::vector<double> numbers;
-};
-Result<std::vector<NumberLine>> read_number_lines(const std::filesystem::path& path, const char* what);
 
 // Files of `dir` whose extension (lower-cased) is one of `extensions`, sorted by name.
 std::vector<std::filesystem::path> list_files(const std::filesystem::path& dir, const std::vector<std::string>& extensions);

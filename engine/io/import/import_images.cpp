@@ -14,7 +14,6 @@
 namespace headon::io {
 namespace {
 
-using import::quoted;
 
 // True when the file can be copied into a sequence unchanged.
 bool copyable(const std::filesystem::path& file) {

@@ -23,7 +23,6 @@
 namespace headon::io {
 namespace {
 
-using import::quoted;
 
 Result<std::filesystem::path> find_frames_dir(const std::filesystem::path& src) {
     std::error_code ec;
@@ -67,7 +66,7 @@ Result<PinholeFile> read_camera_json(const std::filesystem::path& path) {
 
 // Open3D .log: per entry a metadata line of 3 integers (the first is the frame index) and 4 rows.
 Result<std::vector<std::pair<int, glm::dmat4>>> read_log(const std::filesystem::path& path) {
-    auto lines = import::read_number_lines(path, "Redwood trajectory");
+    auto lines = read_number_lines(path, "Redwood trajectory");
     if (!lines) return lines.error();
     if (lines->size() % 5 != 0)
         return make_error("Redwood trajectory " + quoted(path) + ": " + std::to_string(lines->size()) +

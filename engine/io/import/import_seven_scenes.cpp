@@ -57,7 +57,7 @@ Result<std::unique_ptr<Importer>> open_seven_scenes_importer(const std::filesyst
         if (with_color) {
             const auto color = color_path(*sequence, id);
             if (!std::filesystem::is_regular_file(color, ec))
-                return make_error("7-Scenes frame " + std::to_string(id) + ": " + import::quoted(color) +
+                return make_error("7-Scenes frame " + std::to_string(id) + ": " + quoted(color) +
                                   " is missing (the first frame has colour)");
             f.color = color;
         }

@@ -25,7 +25,6 @@
 namespace headon::io {
 namespace {
 
-using import::quoted;
 
 constexpr double kTumUnitM = 1.0 / 5000.0;
 

@@ -17,7 +17,6 @@
 namespace headon::io {
 namespace {
 
-using import::quoted;
 
 class VideoImporter final : public Importer {
 public:
