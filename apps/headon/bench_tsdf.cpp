@@ -29,24 +29,10 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/image_write.h"
 #include "engine/io/rgbd_source.h"
+#include "engine/io/sequence_json.h"
+#include "engine/util/statistics.h"
 
 namespace headon::cli {
-
-namespace {
-
-double median_of(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-    return v[v.size() / 2];
-}
-
-nlohmann::json rows(const glm::dmat4& m) {
-    nlohmann::json out = nlohmann::json::array();
-    for (int r = 0; r < 4; ++r) out.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});
-    return out;
-}
-
-}  // namespace
 
 int run_bench_tsdf(Args& args) {
     const std::string sequence_dir = args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");
@@ -84,8 +70,6 @@ int run_bench_tsdf(Args& args) {
     tsdf::ModelTrackerParams params;
     params.depth.depth_max_m = float(max_depth);
     params.tsdf.voxel_size_m = float(voxel);
-    params.tsdf.depth_min_m = params.depth.depth_min_m;
-    params.tsdf.depth_max_m = params.depth.depth_max_m;
     std::vector<glm::dmat4> poses;
     {
         auto tracker = tsdf::ModelTracker::create(*gpu, k, params, false);
@@ -106,7 +90,7 @@ int run_bench_tsdf(Args& args) {
     }
 
     // Timed: integration at the known poses, then extraction.
-    auto volume = tsdf::TsdfVolume::create(*gpu, params.tsdf, "bench.tsdf");
+    auto volume = tsdf::TsdfVolume::create(*gpu, params.fusion_params(), "bench.tsdf");
     if (!volume) {
         std::fprintf(stderr, "headon bench: %s\n", volume.error().reason.c_str());
         return 1;
@@ -119,11 +103,12 @@ int run_bench_tsdf(Args& args) {
     for (size_t i = 0; i < frames.size(); ++i) {
         const auto start = std::chrono::steady_clock::now();
         graph::FrameGraph graph(gpu.get(), &pool);
-        std::vector<uint32_t> raw = depth::pack_depth(frames[i]);
-        depth::DepthInput input;
-        input.intrinsics = k;
-        input.raw_depth = graph.upload_new_buffer("bench.raw_depth", raw.data(), raw.size() * 4);
-        depth::DepthPyramid pyramid = depth::add_depth_preprocessing(graph, input, depth_params);
+        auto input = depth::add_frame_upload(graph, k, frames[i], nullptr, false, "bench", "bench");
+        if (!input) {
+            std::fprintf(stderr, "headon bench: frame %d: %s\n", ids[i], input.error().reason.c_str());
+            return 1;
+        }
+        depth::DepthPyramid pyramid = depth::add_depth_preprocessing(graph, *input, depth_params);
         tsdf::VolumeHandles handles = volume->import(graph);
         const shader::IcpState identity = icp::make_state(glm::mat4(1.0f));
         graph::BufferHandle pose = graph.upload_new_buffer("bench.pose", &identity, sizeof(identity));
@@ -153,7 +138,7 @@ int run_bench_tsdf(Args& args) {
     const double extract_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - extract_start).count();
     glm::vec3 lo(1e9f), hi(-1e9f);
     for (const auto& p : extracted->mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    const double ours_integrate = median_of(wall_ms), ours_gpu = median_of(gpu_ms);
+    const double ours_integrate = median(wall_ms), ours_gpu = median(gpu_ms);
     std::printf("tsdf bench: %s, %zu frames, voxel %.4f m, depth ≤ %.2f m, on %s\n", sequence_dir.c_str(), frames.size(),
                 voxel, max_depth, gpu->info().name.c_str());
     std::printf("  ours: integrate %.2f ms per frame (median wall, with upload and depth conversion; tsdf.* GPU passes %.2f ms), "
@@ -184,7 +169,7 @@ int run_bench_tsdf(Args& args) {
                 std::fprintf(stderr, "headon bench: %s\n", ok.error().reason.c_str());
                 return 1;
             }
-            job["frames"].push_back({{"depth", file.string()}, {"camera_to_world", rows(poses[i])}});
+            job["frames"].push_back({{"depth", file.string()}, {"camera_to_world", io::rigid_rows_json(poses[i])}});
         }
         std::ofstream(dir / "job.json") << job.dump();
         const std::string script = std::string(HEADON_SOURCE_DIR) + "/apps/bench/open3d_tsdf_peer.py";

@@ -13,8 +13,9 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
-#include "apps/headon/reconstruct_eval.h"
 #include "compute/common/gpu_run.h"
+#include "compute/depth/depth_background.h"
+#include "compute/eval/reconstruction_eval.h"
 #include "compute/mesh/marching_cubes.h"
 #include "compute/mesh/mesh_cleanup.h"
 #include "compute/raster/raster_conformance.h"
@@ -25,6 +26,7 @@
 #include "engine/io/mesh_file.h"
 #include "engine/io/rgbd_source.h"
 #include "engine/io/tum_trajectory.h"
+#include "engine/util/pixel_packing.h"
 
 namespace headon::cli {
 
@@ -70,7 +72,7 @@ Result<void> write_picture(gpu::Context& context, graph::TransientPool& pool, co
     Image<glm::u8vec3> picture(k.width, k.height);
     for (size_t i = 0; i < picture.pixels.size() && i < images.colour.size(); ++i) {
         const uint32_t c = images.colour[i];
-        picture.pixels[i] = glm::u8vec3(c & 255u, (c >> 8) & 255u, (c >> 16) & 255u);
+        picture.pixels[i] = unpack_rgb(c);
     }
     return io::write_png_rgb(path, picture);
 }
@@ -130,36 +132,18 @@ int run_reconstruct(Args& args) {
     // The empty scene's depth: samples at or behind it (less the margin) are background.
     Image<uint16_t> background;
     if (background_dir) {
-        auto bg_source = io::open_rgbd_source(*background_dir);
-        if (!bg_source) {
-            std::fprintf(stderr, "headon reconstruct: --background: %s\n", bg_source.error().reason.c_str());
+        auto loaded = depth::load_depth_background(*background_dir, (*source)->intrinsics());
+        if (!loaded) {
+            std::fprintf(stderr, "headon reconstruct: --background: %s\n", loaded.error().reason.c_str());
             return 1;
         }
-        if ((*bg_source)->frame_ids().empty()) {
-            std::fprintf(stderr, "headon reconstruct: --background: no frames in %s\n", background_dir->c_str());
-            return 1;
-        }
-        auto bg = (*bg_source)->load((*bg_source)->frame_ids().front(), false);
-        if (!bg) {
-            std::fprintf(stderr, "headon reconstruct: --background: %s\n", bg.error().reason.c_str());
-            return 1;
-        }
-        if (bg->depth_mm.width != (*source)->intrinsics().width || bg->depth_mm.height != (*source)->intrinsics().height) {
-            std::fprintf(stderr, "headon reconstruct: --background: %s has %d×%d depth, the sequence %d×%d\n",
-                         background_dir->c_str(), bg->depth_mm.width, bg->depth_mm.height,
-                         (*source)->intrinsics().width, (*source)->intrinsics().height);
-            return 1;
-        }
-        background = std::move(bg->depth_mm);
+        background = std::move(*loaded);
     }
-    const int margin_mm = int(std::lround(background_margin * 1000.0));
 
     tsdf::ModelTrackerParams params;
     params.depth.depth_max_m = float(max_depth);
     params.tsdf.voxel_size_m = float(voxel);
     params.tsdf.max_blocks = uint32_t(std::max(max_blocks, 0));
-    params.tsdf.depth_min_m = params.depth.depth_min_m;
-    params.tsdf.depth_max_m = params.depth.depth_max_m;
     auto created = tsdf::ModelTracker::create(*gpu, (*source)->intrinsics(), params, false);
     if (!created) {
         std::fprintf(stderr, "headon reconstruct: %s\n", created.error().reason.c_str());
@@ -176,9 +160,10 @@ int run_reconstruct(Args& args) {
             return 1;
         }
         if (!background.pixels.empty())
-            for (size_t p = 0; p < frame->depth_mm.pixels.size(); ++p)
-                if (background.pixels[p] && int(frame->depth_mm.pixels[p]) >= int(background.pixels[p]) - margin_mm)
-                    frame->depth_mm.pixels[p] = 0;
+            if (auto removed = depth::remove_depth_background(frame->depth_mm, background, background_margin); !removed) {
+                std::fprintf(stderr, "headon reconstruct: frame %d: %s\n", ids[i], removed.error().reason.c_str());
+                return 1;
+            }
         auto step = tracker.track(frame->depth_mm, nullptr);
         if (!step) {
             std::fprintf(stderr, "headon reconstruct: frame %d: %s\n", ids[i], step.error().reason.c_str());
@@ -235,14 +220,14 @@ int run_reconstruct(Args& args) {
     nlohmann::json evaluation;
     if (groundtruth) {
         std::fprintf(stderr, "headon reconstruct: evaluating against the ground truth\n");
-        auto eval = evaluate_reconstruction(*gpu, pool, {.sequence_dir = *sequence_dir, .source = source->get(),
+        auto evaluated = eval::evaluate_reconstruction(*gpu, pool, {.sequence_dir = *sequence_dir, .source = source->get(),
                                                          .ids = ids, .camera_to_first = camera_to_first,
                                                          .mesh = &mesh, .max_depth_m = max_depth});
-        if (!eval) {
-            std::fprintf(stderr, "headon reconstruct: %s\n", eval.error().reason.c_str());
+        if (!evaluated) {
+            std::fprintf(stderr, "headon reconstruct: %s\n", evaluated.error().reason.c_str());
             return 1;
         }
-        evaluation = std::move(*eval);
+        evaluation = std::move(*evaluated);
     }
     std::printf("sequence      %s (%zu frames)\n", sequence_dir->c_str(), ids.size());
     std::printf("mesh          %s: %zu vertices, %zu triangles (extraction %.1f ms)\n", mesh_path.c_str(),

@@ -22,8 +22,42 @@ struct ExtractedMesh {
     shader::MeshCounters counters{};  // as the GPU counted them
 };
 
-// `blocks`: the volume's allocated block count (its counters), which sizes the buffers. Errors:
-// more vertices or triangles than the buffers hold, a GPU failure.
+// The GPU outputs of the passes, sized for `blocks` allocated blocks.
+struct MarchingCubesOutput {
+    graph::BufferHandle counters;     // shader::MeshCounters
+    graph::BufferHandle positions;    // vec4 per vertex, metres
+    graph::BufferHandle colours;      // RGBA8 per vertex (colour volumes only)
+    graph::BufferHandle vertex_keys;  // ivec4 per vertex: owner voxel and axis
+    graph::BufferHandle triangles;    // uvec4 per triangle (vertex indices)
+    uint32_t max_vertices = 0, max_triangles = 0;
+    bool color = false;
+};
+
+// Adds mesh.clear, mesh.vertices and mesh.triangles to a caller's graph, over `handles` (the
+// volume as imported into that graph), so extraction can share a frame graph and a submission with
+// fusion. `blocks`: the volume's allocated block count (its counters), which sizes the buffers; 0
+// adds nothing (the output's handles are then invalid).
+MarchingCubesOutput add_marching_cubes(graph::FrameGraph& graph, const tsdf::TsdfVolume& volume,
+                                       const tsdf::VolumeHandles& handles, uint32_t blocks,
+                                       const MarchingCubesParams& params = {});
+
+// Host copies of an output, filled by the graph's execute(); to_mesh() then checks the counters and
+// builds the mesh. Errors: more vertices or triangles than the buffers hold.
+struct MarchingCubesReadback {
+    std::vector<shader::MeshCounters> counters;
+    std::vector<glm::vec4> positions;
+    std::vector<uint32_t> colours;
+    std::vector<glm::ivec4> vertex_keys;
+    std::vector<glm::uvec4> triangles;
+    uint32_t max_vertices = 0, max_triangles = 0;
+    bool color = false;
+
+    Result<ExtractedMesh> to_mesh() const;
+};
+void add_marching_cubes_readback(graph::FrameGraph& graph, const MarchingCubesOutput& output,
+                                 MarchingCubesReadback& into);
+
+// The passes and the readback in a graph of their own, executed at once.
 Result<ExtractedMesh> extract_mesh(gpu::Context& context, graph::TransientPool& pool, tsdf::TsdfVolume& volume,
                                    uint32_t blocks, const MarchingCubesParams& params = {});
 

@@ -27,7 +27,7 @@ Result<std::unique_ptr<ModelTracker>> ModelTracker::create(gpu::Context& context
     if (params.icp.method == icp::Method::hybrid)
         return make_error("frame-to-model: only point-to-plane ICP is supported against the model");
     if (params.tsdf.color && !with_color) return make_error("frame-to-model: a colour volume needs colour frames");
-    auto volume = TsdfVolume::create(context, params.tsdf, "fusion.tsdf");
+    auto volume = TsdfVolume::create(context, params.fusion_params(), "fusion.tsdf");
     if (!volume) return volume.error();
     std::unique_ptr<ModelTracker> tracker(new ModelTracker(context, intrinsics, params, with_color, std::move(*volume)));
     auto state = gpu::Buffer::create(context, {.size = sizeof(shader::IcpState), .name = "fusion.state"});

@@ -19,7 +19,16 @@ namespace headon::tsdf {
 struct ModelTrackerParams {
     depth::DepthParams depth{.bilateral_radius = 0};  // as odometry: smoothing shifts the geometry
     icp::IcpParams icp;
-    TsdfParams tsdf;
+    TsdfParams tsdf;  // its depth range is not used: fusion takes depth's (fusion_params)
+
+    // The volume's parameters: tsdf with the preprocessing's depth range, so that samples the ICP
+    // ignores are not fused either. Derived here once instead of by every caller.
+    TsdfParams fusion_params() const {
+        TsdfParams p = tsdf;
+        p.depth_min_m = depth.depth_min_m;
+        p.depth_max_m = depth.depth_max_m;
+        return p;
+    }
 };
 
 class ModelTracker {
