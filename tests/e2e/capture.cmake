@@ -20,7 +20,7 @@ headon_e2e(capture_fakenect_dump
   COMMAND ${HEADON_TOOL} fakenect-dump --from ${SEVEN_SCENES} --out ${CAPTURE_OUT}/fakenect_dump --frames 10
   EXPECT_OUTPUT "wrote 10 Kinect frames")
 set_tests_properties(e2e.capture_fakenect_dump PROPERTIES FIXTURES_REQUIRED capture_clean FIXTURES_SETUP fakenect_dump)
-headon_e2e(record_kinect_device_lost EXPECT_FAIL
+headon_e2e(record_kinect_device_lost EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} record --source kinect:0 --out ${CAPTURE_OUT}/kinect --frames 100 --reconnect-attempts 1
   EXPECT_OUTPUT "kinect:0: device disconnected.*the 10 frames recorded before are kept")
 set_tests_properties(e2e.record_kinect_device_lost PROPERTIES FIXTURES_REQUIRED fakenect_dump FIXTURES_SETUP kinect_recording
@@ -46,25 +46,25 @@ add_test(NAME e2e.capture_truncate_sequence
          COMMAND ${CMAKE_COMMAND} -DSOURCE=${CAPTURE_OUT}/roundtrip -DOUT=${CAPTURE_OUT}/truncated
                  -DFILE=sequence.json -DBYTES=200 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/truncate_file.cmake)
 set_tests_properties(e2e.capture_truncate_sequence PROPERTIES FIXTURES_REQUIRED capture_roundtrip FIXTURES_SETUP capture_truncated)
-headon_e2e(play_truncated_sequence EXPECT_FAIL
-  COMMAND ${HEADON_TOOL} play ${CAPTURE_OUT}/truncated EXPECT_OUTPUT "truncated/sequence.json")
+headon_e2e(play_truncated_sequence EXPECT_FAIL 1
+  COMMAND ${HEADON_TOOL} play ${CAPTURE_OUT}/truncated EXPECT_OUTPUT "truncated/sequence.json': truncated JSON [(]the file ends early[)]")
 set_tests_properties(e2e.play_truncated_sequence PROPERTIES FIXTURES_REQUIRED capture_truncated)
 
-# Bad input: each a clear message naming the device or value, and a non-zero exit.
-headon_e2e(record_missing_v4l2 EXPECT_FAIL
-  COMMAND ${HEADON_TOOL} record --source v4l2:/dev/video0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "v4l2:/dev/video0: cannot open")
-headon_e2e(record_unsupported_format EXPECT_FAIL
+# Bad input: each a clear message naming the device or value and why, and its exit status.
+headon_e2e(record_missing_v4l2 EXPECT_FAIL 1
+  COMMAND ${HEADON_TOOL} record --source v4l2:/dev/video0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "v4l2:/dev/video0: cannot open: No such file or directory")
+headon_e2e(record_unsupported_format EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} record --source v4l2:/dev/video0?format=h264 --out ${CAPTURE_OUT}/none
-  EXPECT_OUTPUT "unsupported pixel format 'h264'")
-headon_e2e(record_openni_missing EXPECT_FAIL
-  COMMAND ${HEADON_TOOL} record --source openni:0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "openni:0: no OpenNI2 device 0")
-headon_e2e(record_absurd_frames EXPECT_FAIL
+  EXPECT_OUTPUT "unsupported pixel format 'h264' [(]yuyv, mjpeg")
+headon_e2e(record_openni_missing EXPECT_FAIL 1
+  COMMAND ${HEADON_TOOL} record --source openni:0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "openni:0: no OpenNI2 device 0 [(]OpenNI2 enumerates 0 device")
+headon_e2e(record_absurd_frames EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} record --source file:${SEVEN_SCENES} --out ${CAPTURE_OUT}/none --frames 0
-  EXPECT_OUTPUT "--frames 0 is not a frame count")
-headon_e2e(record_absurd_fps EXPECT_FAIL
-  COMMAND ${HEADON_TOOL} record --source v4l2:/dev/video0?fps=100000 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "fps=100000")
-headon_e2e(record_unknown_kind EXPECT_FAIL
-  COMMAND ${HEADON_TOOL} record --source webcam:0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "unknown kind 'webcam'")
+  EXPECT_OUTPUT "--frames 0 is not a frame count in .1, 100000000.")
+headon_e2e(record_absurd_fps EXPECT_FAIL 1
+  COMMAND ${HEADON_TOOL} record --source v4l2:/dev/video0?fps=100000 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "option fps=100000 is not an integer in .1, 1000.")
+headon_e2e(record_unknown_kind EXPECT_FAIL 1
+  COMMAND ${HEADON_TOOL} record --source webcam:0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "source 'webcam:0': unknown kind 'webcam' [(]v4l2, kinect")
 headon_e2e(devices_lists_capture
   COMMAND ${HEADON_TOOL} devices EXPECT_OUTPUT "cameras and sensors:.*searched V4L2.*searched OpenNI2")
 
@@ -74,7 +74,7 @@ find_program(XVFB_RUN xvfb-run REQUIRED)
 headon_e2e(play_show_window
   COMMAND ${XVFB_RUN} -a ${HEADON_TOOL} play ${CAPTURE_OUT}/roundtrip --show EXPECT_OUTPUT "shown in a window: 30 frames")
 set_tests_properties(e2e.play_show_window PROPERTIES FIXTURES_REQUIRED capture_roundtrip)
-headon_e2e(play_show_without_display EXPECT_FAIL
-  COMMAND ${HEADON_TOOL} play ${CAPTURE_OUT}/roundtrip --show EXPECT_OUTPUT "--show needs a display")
+headon_e2e(play_show_without_display EXPECT_FAIL 2
+  COMMAND ${HEADON_TOOL} play ${CAPTURE_OUT}/roundtrip --show EXPECT_OUTPUT "--show needs a display [(]neither DISPLAY nor WAYLAND_DISPLAY is set")
 set_tests_properties(e2e.play_show_without_display PROPERTIES FIXTURES_REQUIRED capture_roundtrip
                      ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=")

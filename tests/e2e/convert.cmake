@@ -25,7 +25,7 @@ headon_convert_e2e(redwood redwood ${RGBD}/open3d_testdata CHECKS "frames>=5;ver
 # TUM fr3/sitting_xyz index files: 1219 associated pairs, but only one colour image is stored.
 headon_convert_e2e(tum tum ${RGBD}/tum_fr3_sitting_xyz_meta OPTIONS --skip-missing
   CHECKS "frames>=1;frames<=1;verified_frames>=1")
-headon_e2e(convert_tum_missing_images EXPECT_FAIL
+headon_e2e(convert_tum_missing_images EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} convert --from tum ${RGBD}/tum_fr3_sitting_xyz_meta --out ${SEQUENCES}/tum_strict
   EXPECT_OUTPUT "depth images of the 1219 associated pairs are missing.*--skip-missing")
 # A real talking-head clip, first 30 frames, decoded and stored as lossless PNG.
@@ -36,12 +36,12 @@ headon_convert_e2e(images images ${RGBD}/biwi_seq01/seq01_first5_rgbd/rgb CHECKS
 
 # Refusals: an output folder that is not a sequence is never replaced; an unknown kind.
 file(MAKE_DIRECTORY ${E2E_OUT}/not_a_sequence/keep)
-headon_e2e(convert_refuses_foreign_folder EXPECT_FAIL
+headon_e2e(convert_refuses_foreign_folder EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} convert --from biwi ${RGBD}/biwi_seq01 --out ${E2E_OUT}/not_a_sequence --overwrite
-  EXPECT_OUTPUT "not a sequence folder")
-headon_e2e(convert_unknown_kind EXPECT_FAIL
+  EXPECT_OUTPUT "not_a_sequence' exists and is not a sequence folder [(]no sequence.json[)]; refusing to replace it")
+headon_e2e(convert_unknown_kind EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} convert --from kinect ${RGBD}/biwi_seq01 --out ${SEQUENCES}/unknown
-  EXPECT_OUTPUT "unknown --from 'kinect'")
+  EXPECT_OUTPUT "unknown --from 'kinect' [(]tum, 7scenes")
 
 # Odometry on the converted 7-Scenes folder equals odometry on the original layout, bit for bit in
 # every reported error (ms_per_frame is a timing and differs).
@@ -65,7 +65,7 @@ add_test(NAME e2e.make_truncated_sequence
                  -DFILE=sequence.json -DBYTES=300 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/truncate_file.cmake)
 set_tests_properties(e2e.make_truncated_sequence PROPERTIES FIXTURES_REQUIRED converted_biwi
                      FIXTURES_SETUP truncated_sequence)
-headon_e2e(odometry_truncated_sequence_json EXPECT_FAIL
+headon_e2e(odometry_truncated_sequence_json EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} odometry --sequence ${SEQUENCES}/biwi_truncated
-  EXPECT_OUTPUT "sequence.json.*truncated JSON")
+  EXPECT_OUTPUT "biwi_truncated/sequence.json': truncated JSON [(]the file ends early[)]")
 set_tests_properties(e2e.odometry_truncated_sequence_json PROPERTIES FIXTURES_REQUIRED truncated_sequence)

@@ -18,38 +18,38 @@ headon_e2e(synth_kinect_meshes
   JSON ${SYNTH_OUT}/kinect.json CHECKS "frames>=2;validation_messages<=0")
 set_tests_properties(e2e.synth_kinect_meshes PROPERTIES FIXTURES_REQUIRED face_model)
 
-# Bad input: a clear message, a non-zero exit, nothing written.
-headon_e2e(synth_unknown_scenario EXPECT_FAIL
+# Bad input: a clear message saying why, exit status 2 (a bad option) or 1 (a path it cannot use), nothing written.
+headon_e2e(synth_unknown_scenario EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario dance --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "unknown --scenario 'dance'")
-headon_e2e(synth_negative_seed EXPECT_FAIL
+  EXPECT_OUTPUT "unknown --scenario 'dance' [(]body-calibration")
+headon_e2e(synth_negative_seed EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} synth --actor -5 --scenario performance --out ${SYNTH_OUT}/never
   EXPECT_OUTPUT "--actor '-5' is not an integer")
-headon_e2e(synth_huge_seed EXPECT_FAIL
+headon_e2e(synth_huge_seed EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} synth --actor 99999999999999999999999 --scenario performance --out ${SYNTH_OUT}/never
   EXPECT_OUTPUT "--actor '99999999999999999999999' is not an integer")
-headon_e2e(synth_zero_frames EXPECT_FAIL
+headon_e2e(synth_zero_frames EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --frames 0 --out ${SYNTH_OUT}/never
   EXPECT_OUTPUT "--frames '0' is not an integer in 1 .. 100000")
-headon_e2e(synth_absurd_frames EXPECT_FAIL
+headon_e2e(synth_absurd_frames EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --frames 1000000000 --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "--frames '1000000000' is not an integer")
-headon_e2e(synth_bad_fps EXPECT_FAIL
+  EXPECT_OUTPUT "--frames '1000000000' is not an integer in 1 .. 100000")
+headon_e2e(synth_bad_fps EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --fps -3 --out ${SYNTH_OUT}/never
   EXPECT_OUTPUT "--fps '-3' is not a number")
-headon_e2e(synth_unknown_sensor EXPECT_FAIL
+headon_e2e(synth_unknown_sensor EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --sensor webcam --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "unknown --sensor 'webcam'")
-headon_e2e(synth_unwritable_out EXPECT_FAIL
+  EXPECT_OUTPUT "unknown --sensor 'webcam' [(]xtion, kinect[)]")
+headon_e2e(synth_unwritable_out EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --frames 1 --out /proc/headon-synth-e2e ${SYNTH_MODEL}
-  EXPECT_OUTPUT "/proc")
+  EXPECT_OUTPUT "cannot create '/proc/[^']*': No such file or directory")
 file(WRITE ${SYNTH_OUT}/not_a_sequence/keep.txt "a folder that is not a sequence: --overwrite must not replace it\n")
-headon_e2e(synth_out_is_not_a_sequence EXPECT_FAIL
+headon_e2e(synth_out_is_not_a_sequence EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --frames 1 --out ${SYNTH_OUT}/not_a_sequence --overwrite
           ${SYNTH_MODEL}
-  EXPECT_OUTPUT "is not a sequence folder")
-headon_e2e(synth_missing_face_model EXPECT_FAIL
+  EXPECT_OUTPUT "not_a_sequence' exists and is not a sequence folder [(]no sequence.json[)]; refusing to replace it")
+headon_e2e(synth_missing_face_model EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --frames 1 --out ${SYNTH_OUT}/never
           --face-model ${SYNTH_OUT}/no_such_model.glb
-  EXPECT_OUTPUT "no_such_model.glb")
+  EXPECT_OUTPUT "glTF file '[^']*/no_such_model.glb' does not exist")
 set_tests_properties(e2e.synth_unwritable_out e2e.synth_out_is_not_a_sequence PROPERTIES FIXTURES_REQUIRED face_model)
