@@ -52,6 +52,7 @@ int run_conformance(Args& args) {
         add(depth::check_registration(*gpu, pool, pair->target));
         add(icp::check_icp_kernels(*gpu, pool, *pair));
     }
+    add(icp::check_icp_kernels(*gpu, pool, inputs->synthetic_large_motion));
     checks.push_back(icp::check_icp_degenerate(*gpu, pool));
     add(raster::check_raster(*gpu, pool));  // synthetic meshes: needs no data
     for (const icp::ConformancePair* pair : {&inputs->synthetic, &inputs->real})

@@ -35,11 +35,15 @@ Result<Inputs> load_inputs(const std::filesystem::path& seven_scenes_dir) {
     auto source = real_frame(*sequence, ids[std::min<size_t>(4, ids.size() - 1)]);
     if (!source) return source.error();
 
+    // The target camera sits at the origin, so target_from_source is the source camera's pose.
+    const glm::dmat4 moved = synthetic::rigid({0.01, -0.02, 0.005}, {0.03, -0.01, 0.02});
+    const glm::dmat4 moved_far = synthetic::rigid({0.03, 0.05, -0.02}, {-0.02, 0.015, 0.01});
     Inputs inputs;
-    inputs.synthetic = {"synthetic",
-                        synthetic_frame("synthetic.moved", synthetic::rigid({0.01, -0.02, 0.005}, {0.03, -0.01, 0.02})),
-                        synthetic_frame("synthetic", glm::dmat4(1.0))};
+    inputs.synthetic = {"synthetic", synthetic_frame("synthetic.moved", moved), synthetic_frame("synthetic", glm::dmat4(1.0)),
+                        glm::dmat4(1.0), moved};
     inputs.real = {"7scenes", std::move(*source), std::move(*target)};
+    inputs.synthetic_large_motion = {"synthetic_large_motion", synthetic_frame("synthetic.moved_far", moved_far),
+                                     inputs.synthetic.target, glm::dmat4(1.0), moved_far};
     return inputs;
 }
 

@@ -22,6 +22,12 @@ using conformance::ErrorStats;
 // it moves the filtered depth by at most exp(−4.5)·3σ_d ≈ 1.0 mm (σ_d = 3 cm). Seen on real
 // 7-Scenes frames: 0.45 mm at one pixel. Validity is reported alongside.
 constexpr double k_depth_tol_m = 1e-3;
+// Downsampling gets the same float inputs as the reference and takes the mean of the ≤ 4 samples
+// within the gate of the block's anchor: three float additions (sums ≤ 16 m below the 4 m depth
+// cap, ½ ulp = 9.5e-7 m each, then divided by the count) and one division (≤ 2.5 ulp in Vulkan:
+// 1.2e-6 m at 4 m) — under 2e-6 m. Measured: 2.4e-7 m (synthetic), 3.0e-7 m (7-Scenes). A sample
+// whose gate test went the other way would move the mean by centimetres and fail.
+constexpr double k_downsample_tol_m = 2e-6;
 constexpr double k_vertex_tol_m = 1e-5;
 constexpr double k_normal_tol_rad = 1e-3;
 constexpr double k_intensity_tol = 1e-5;
@@ -98,7 +104,7 @@ std::vector<Check> check_depth_kernels(gpu::Context& context, graph::TransientPo
     }
 
     checks.push_back(compare_scalar("depth.filter" + suffix, gpu_filtered, cpu_filtered, k_depth_tol_m, "m", true));
-    checks.push_back(compare_scalar("depth.downsample" + suffix, gpu_down, cpu_down, k_depth_tol_m, "m", true));
+    checks.push_back(compare_scalar("depth.downsample" + suffix, gpu_down, cpu_down, k_downsample_tol_m, "m", true));
     {
         // Surface records (depth, normal): the depth must be the input's exactly where the CPU has a
         // normal and 0 elsewhere; the vertex ICP rebuilds from it is then the reference vertex map.

@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 
 #include "common/photometric_record.h"
 #include "compute/common/gpu_run.h"
 #include "compute/depth/depth_reference.h"
 #include "compute/icp/icp_passes.h"
 #include "compute/icp/icp_reference.h"
+#include "engine/util/rotation.h"
 
 namespace headon::icp {
 
@@ -18,14 +20,28 @@ using conformance::Check;
 using conformance::ErrorStats;
 using depth::reference::FramePyramid;
 
-// Tolerances. Sums: float accumulation of ~10⁵ rows, plus the few correspondences whose
-// distance or angle test falls the other way in float — relative to the largest term of each
-// group. Solve: float Cholesky of the same system. Alignment: the float loop follows the double
+// Tolerances. Sums, relative to the largest entry of each group (JᵀJ, Jᵀr): every reduce
+// invocation adds its ~600 pixels' rows in float (640×480 / 512 invocations), the subgroup adds 8
+// of those (3 roundings), and the host sums the rows in double; that bounds the error by ≈ 600 u
+// = 4e-5 of Σ|terms|. For JᵀJ, Σ|terms| of any entry is at most the largest diagonal entry
+// (Cauchy–Schwarz), so 4e-5 holds as is. Jᵀr's terms cancel (it goes to 0 as the pose converges),
+// so relative to its largest entry the same rounding grows by Σ|J r| / max|Jᵀr|, which the check
+// cannot see: 2e-3 allows a ratio of 50. A correspondence whose distance or angle test falls the
+// other way in float moves the count by 1/N (≈ 4e-6 here) and the sums by its own share.
+// Measured: ≤ 9e-8 (point-to-plane), ≤ 3.7e-6 (hybrid), equal inlier counts.
+// Solve: float Cholesky of the same system. Alignment: the float loop follows the double
 // loop to well within sensor noise.
 constexpr double k_sum_rel_tol = 2e-3;
 constexpr double k_solve_tol = 1e-4;     // max |ΔT| entry after one step
 constexpr double k_align_rot_tol_deg = 0.05;
 constexpr double k_align_trans_tol_m = 5e-4;
+// Against the true motion of a synthetic pair: the depth is noise-free but quantised to 1 mm, and
+// the two views see a little of the room that the other does not, so the loops converge a little
+// off it. Measured (both methods, GPU and CPU): ≤ 5.6e-4° and ≤ 5.1e-5 m, on motions of 1.3° /
+// 3.7 cm and 3.5° / 2.7 cm. Tolerances about 10× and 5× that, and 1/700 and 1/100 of the larger
+// pair's motion: a loop that stopped early or stayed near the initial guess fails.
+constexpr double k_truth_rot_tol_deg = 5e-3;
+constexpr double k_truth_trans_tol_m = 2.5e-4;
 
 struct LevelBuffers {
     std::vector<glm::vec4> surface;
@@ -125,15 +141,6 @@ Check compare_equations(const std::string& name, const reference::NormalEquation
     return c;
 }
 
-// From the chordal distance ‖Ra − Rb‖_F = 2√2 sin(θ/2): unlike acos of the trace, it stays
-// accurate for tiny angles and for float matrices that are orthonormal only to ~1e-7.
-double rotation_angle_deg(const glm::dmat4& a, const glm::dmat4& b) {
-    double sq = 0;
-    for (int c = 0; c < 3; ++c)
-        for (int r = 0; r < 3; ++r) sq += (a[c][r] - b[c][r]) * (a[c][r] - b[c][r]);
-    return 2.0 * std::asin(std::min(1.0, std::sqrt(sq) / (2.0 * std::sqrt(2.0)))) * 180.0 / M_PI;
-}
-
 }  // namespace
 
 std::vector<Check> check_icp_kernels(gpu::Context& context, graph::TransientPool& pool, const ConformancePair& pair,
@@ -204,10 +211,31 @@ std::vector<Check> check_icp_kernels(gpu::Context& context, graph::TransientPool
         glm::dmat4 cpu_pose = reference::align(source, target, pair.initial, params);
         glm::dmat4 gpu_pose(aligned.at(0).target_from_source);
         ErrorStats rot, trans;
-        rot.add(rotation_angle_deg(cpu_pose, gpu_pose));
+        rot.add(rotation_between_deg(cpu_pose, gpu_pose));
         trans.add(glm::length(glm::dvec3(cpu_pose[3]) - glm::dvec3(gpu_pose[3])));
-        checks.push_back(rot.check("icp.align." + method_name + ".rotation" + suffix, k_align_rot_tol_deg, "deg"));
-        checks.push_back(trans.check("icp.align." + method_name + ".translation" + suffix, k_align_trans_tol_m, "m"));
+        const std::string motion = pair.truth ? "true motion " + std::to_string(rotation_angle_deg(*pair.truth)) + " deg, " +
+                                                    std::to_string(glm::length(glm::dvec3((*pair.truth)[3]))) + " m"
+                                              : std::string();
+        checks.push_back(rot.check("icp.align." + method_name + ".rotation" + suffix, k_align_rot_tol_deg, "deg", motion));
+        checks.push_back(trans.check("icp.align." + method_name + ".translation" + suffix, k_align_trans_tol_m, "m", motion));
+        if (pair.truth) {
+            // Both loops against the motion the pair was rendered with.
+            ErrorStats truth_rot, truth_trans;
+            char detail[160];
+            std::snprintf(detail, sizeof(detail), "gpu %.3g deg %.3g m, cpu %.3g deg %.3g m from the true motion",
+                          rotation_between_deg(*pair.truth, gpu_pose),
+                          glm::length(glm::dvec3((*pair.truth)[3]) - glm::dvec3(gpu_pose[3])),
+                          rotation_between_deg(*pair.truth, cpu_pose),
+                          glm::length(glm::dvec3((*pair.truth)[3]) - glm::dvec3(cpu_pose[3])));
+            for (const glm::dmat4& pose : {gpu_pose, cpu_pose}) {
+                truth_rot.add(rotation_between_deg(*pair.truth, pose));
+                truth_trans.add(glm::length(glm::dvec3((*pair.truth)[3]) - glm::dvec3(pose[3])));
+            }
+            checks.push_back(truth_rot.check("icp.align." + method_name + ".truth_rotation" + suffix,
+                                             k_truth_rot_tol_deg, "deg", detail));
+            checks.push_back(truth_trans.check("icp.align." + method_name + ".truth_translation" + suffix,
+                                               k_truth_trans_tol_m, "m", detail));
+        }
     }
     return checks;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // Conformance of the ICP kernels against icp_reference.h on one frame pair: the reduction
 // (correspondences + Jacobian rows + sums) for both methods, the 6×6 solve and pose update, and
-// the whole coarse-to-fine alignment. The GPU gets the CPU reference's pyramids (as float), so
+// the whole coarse-to-fine alignment (and, where the pair's true motion is known, both
+// alignments against it). The GPU gets the CPU reference's pyramids (as float), so
 // the checks isolate the ICP kernels from depth preprocessing.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,10 @@ struct ConformancePair {
     std::string label;
     depth::ConformanceFrame source, target;
     glm::dmat4 initial{1.0};  // target_from_source guess
+    // The true target_from_source where it is known (synthetic pairs): the alignment of both the
+    // GPU and the CPU reference is then also checked against it, so that the two cannot agree on
+    // a wrong answer (such as staying at the initial guess).
+    std::optional<glm::dmat4> truth;
 };
 
 std::vector<conformance::Check> check_icp_kernels(gpu::Context& context, graph::TransientPool& pool,

@@ -30,6 +30,15 @@ constexpr double k_depth_tol_m = 5e-4;
 constexpr double k_normal_tol_rad = 1e-3;
 constexpr double k_hit_mismatch_tol = 1e-3;  // hits, and normals present on one side only
 constexpr double k_min_gradient = 0.02;  // per voxel; a surface has ≈ voxel/μ = 0.2
+// How much the checks above may leave out: voxels whose projection lies within 10⁻³ px of a pixel
+// edge or whose distance lies within 10 µm of −μ (and blocks the reference marks so), and rays
+// with a sample that float could round into another voxel. The inputs are fixed, so these counts
+// change only when the rules or the kernels do; a change that skipped its way to passing (the ray
+// rule once skipped 143 875, then 225 926 rays of 307 200) must fail. Measured: voxels 4.2%
+// (synthetic, 89 208 of 2 142 208) and 1.2% (7-Scenes, 22 248); rays 4.1% (12 719) and 5.5%
+// (16 928) of 307 200. Bounds: 1.5× the larger of the two.
+constexpr double k_max_skipped_voxel_fraction = 0.063;
+constexpr double k_max_ambiguous_ray_fraction = 0.083;
 
 Image<double> widen(const std::vector<float>& depth, int w, int h) {
     Image<double> out(w, h);
@@ -134,6 +143,10 @@ std::vector<Check> check_tsdf_kernels(gpu::Context& context, graph::TransientPoo
                                      std::to_string(skipped) + " ambiguous skipped";
     checks.push_back(tsdf_err.check("tsdf.integrate" + suffix, k_tsdf_tol, "tsdf", voxel_detail));
     checks.push_back(colour_err.check("tsdf.integrate.colour" + suffix, k_colour_tol, "rgb"));
+    ErrorStats voxels_skipped;
+    voxels_skipped.add(compared + skipped ? double(skipped) / double(compared + skipped) : INFINITY);
+    checks.push_back(voxels_skipped.check("tsdf.integrate.skipped" + suffix, k_max_skipped_voxel_fraction, "fraction",
+                                          voxel_detail));
 
     // Ray casting the GPU's volume from the second pose.
     const glm::dmat4 camera_from_world = glm::inverse(poses[1]);
@@ -204,6 +217,10 @@ std::vector<Check> check_tsdf_kernels(gpu::Context& context, graph::TransientPoo
     ErrorStats hit_err;
     hit_err.add(hits ? double(mismatched) / double(hits) : INFINITY);
     checks.push_back(hit_err.check("tsdf.raycast.hits" + suffix, k_hit_mismatch_tol, "fraction", hit_detail));
+    ErrorStats rays_skipped;
+    rays_skipped.add(ref.depth.empty() ? INFINITY : double(ambiguous) / double(ref.depth.size()));
+    checks.push_back(rays_skipped.check("tsdf.raycast.skipped" + suffix, k_max_ambiguous_ray_fraction, "fraction",
+                                        hit_detail + " of " + std::to_string(ref.depth.size())));
     return checks;
 }
 

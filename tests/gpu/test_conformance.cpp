@@ -24,9 +24,15 @@ TEST_F(Conformance, DepthKernelsRealKinect) {
     expect_all_pass(depth::check_depth_kernels(gpu_context(), pool, conformance_inputs().real.target), 7);
 }
 
+// Synthetic pairs add both alignments against the true motion (rotation, translation per method).
 TEST_F(Conformance, IcpKernelsSynthetic) {
     graph::TransientPool pool(gpu_context());
-    expect_all_pass(icp::check_icp_kernels(gpu_context(), pool, conformance_inputs().synthetic), 7);
+    expect_all_pass(icp::check_icp_kernels(gpu_context(), pool, conformance_inputs().synthetic), 11);
+}
+
+TEST_F(Conformance, IcpKernelsSyntheticLargeMotion) {
+    graph::TransientPool pool(gpu_context());
+    expect_all_pass(icp::check_icp_kernels(gpu_context(), pool, conformance_inputs().synthetic_large_motion), 11);
 }
 
 TEST_F(Conformance, IcpKernelsRealKinect) {

@@ -19,12 +19,12 @@ class Tsdf : public headon::test::GpuTest {};
 
 TEST_F(Tsdf, KernelsSynthetic) {
     graph::TransientPool pool(gpu_context());
-    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, conformance_inputs().synthetic), 6);
+    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, conformance_inputs().synthetic), 8);
 }
 
 TEST_F(Tsdf, KernelsRealKinect) {
     graph::TransientPool pool(gpu_context());
-    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, conformance_inputs().real), 6);
+    expect_all_pass(tsdf::check_tsdf_kernels(gpu_context(), pool, conformance_inputs().real), 8);
 }
 
 // A volume too small for the frame reports that it is full, naming its capacity.
