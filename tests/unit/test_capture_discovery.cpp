@@ -42,16 +42,16 @@ TEST(CaptureDiscovery, HotplugWatcherStartsAndStopsCleanly) {
     std::atomic<int> arrivals{0};
     auto watcher = UsbWatcher::start([&](const UsbSensor&, bool arrived) { arrivals += arrived ? 1 : 0; });
     if (!watcher) {
-        EXPECT_NE(watcher.error().reason.find("libusb"), std::string::npos) << watcher.error().reason;
-        return;
+        // Refusing must still be a clear libusb answer; there is then nothing to start or stop.
+        ASSERT_NE(watcher.error().reason.find("libusb"), std::string::npos) << watcher.error().reason;
+        GTEST_SKIP() << "no USB hotplug here, so nothing to start and stop: " << watcher.error().reason;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     watcher->reset();
     // LIBUSB_HOTPLUG_ENUMERATE reports the sensors attached at start as arrivals.
     auto sensors = list_usb_sensors();
-    if (sensors) {
-        EXPECT_EQ(arrivals.load(), int(sensors->size()));
-    }
+    if (!sensors) GTEST_SKIP() << "the watcher started but the bus cannot be listed to count arrivals: " << sensors.error().reason;
+    EXPECT_EQ(arrivals.load(), int(sensors->size()));
 }
 
 TEST(CaptureDiscovery, OpenniWithoutADeviceSaysSo) {
