@@ -8,6 +8,7 @@ target_include_directories(headon_engine PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_SOUR
 target_link_libraries(headon_engine PUBLIC Vulkan::Vulkan glm::glm nlohmann_json::nlohmann_json
                       ${OpenCV_LIBS} Threads::Threads TinyGLTF::TinyGLTF)
 target_link_libraries(headon_engine PRIVATE OpenMeshCore)
+target_link_libraries(headon_engine PRIVATE spirv-cross-core)  # engine/gpu/shader_interface.cpp
 target_link_libraries(headon_engine PUBLIC OpenEXR::OpenEXR)  # sequence depth (EXR); tests write odd EXRs
 target_compile_definitions(headon_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)
 # Capture (engine/capture): libfreenect, libusb, TurboJPEG, OpenNI2.

@@ -5,6 +5,9 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 find_program(HEADON_GLSLC glslc REQUIRED)
+# SPIRV-Cross (libspirv-cross-c-shared-dev ships the static C++ core too): reflection of the
+# embedded SPIR-V's bindings, which the frame graph checks dispatches against (spirv-cross-core).
+find_package(spirv_cross_core CONFIG REQUIRED)
 find_package(TinyGLTF REQUIRED)  # Debian's shared build of tinygltf (TinyGLTF::TinyGLTF)
 find_package(OpenMesh REQUIRED)  # OpenMeshCore
 find_package(OpenEXR 3 REQUIRED)  # float32 depth in sequence folders (OpenEXR::OpenEXR)

@@ -14,14 +14,11 @@ bool ComputePipelineDesc::operator<(const ComputePipelineDesc& o) const {
            std::tie(o.shader, o.bindings, o.specialization, o.push_constant_bytes);
 }
 
-VkDescriptorType descriptor_type(BindingKind kind) {
-    switch (kind) {
-        case BindingKind::storage_buffer: return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        case BindingKind::uniform_buffer: return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        case BindingKind::storage_image: return VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
-        case BindingKind::sampled_image: return VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    }
-    return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+Result<ShaderInterface> compute_interface(const ComputePipelineDesc& desc) {
+    auto reflected = reflect_shader(desc.shader);
+    if (!reflected) return reflected.error();
+    if (auto ok = check_layout(*reflected, desc.bindings); !ok) return ok.error();
+    return reflected;
 }
 
 Result<void> create_push_descriptor_layouts(VkDevice device, const std::vector<BindingKind>& kinds,
@@ -69,11 +66,13 @@ PipelineCache::~PipelineCache() {
 
 Result<const ComputePipeline*> PipelineCache::compute(const ComputePipelineDesc& desc) {
     if (auto it = m_compute.find(desc); it != m_compute.end()) return static_cast<const ComputePipeline*>(it->second.get());
+    auto interface = compute_interface(desc);
+    if (!interface) return interface.error();
     std::span<const uint32_t> spirv = shaders::find(desc.shader);
-    if (spirv.empty()) return make_error("shader '" + desc.shader + "' is not compiled into this binary");
     VkDevice device = m_context.device();
     auto pipeline = std::make_unique<ComputePipeline>();
     pipeline->desc = desc;
+    pipeline->interface = std::move(*interface);
 
     if (auto ok = create_push_descriptor_layouts(device, desc.bindings, VK_SHADER_STAGE_COMPUTE_BIT,
                                                  desc.push_constant_bytes, desc.shader, pipeline->set_layout,

@@ -11,14 +11,12 @@
 
 #include <vulkan/vulkan.h>
 
+#include "engine/gpu/shader_interface.h"
 #include "engine/util/result.h"
 
 namespace headon::gpu {
 
 class Context;
-
-enum class BindingKind : uint8_t { storage_buffer, uniform_buffer, storage_image, sampled_image };
-VkDescriptorType descriptor_type(BindingKind kind);
 
 // The push-descriptor set layout (binding i = bindings[i]) and the pipeline layout with one push
 // constant range, as every HeadOn pipeline uses them. On failure nothing is left to destroy.
@@ -36,14 +34,20 @@ struct ComputePipelineDesc {
     bool operator<(const ComputePipelineDesc& other) const;
 };
 
+// The shader's bindings (reflected from its embedded SPIR-V), checked against desc.bindings.
+// Needs no device. Errors: the shader is not compiled in, or its bindings disagree with the layout.
+Result<ShaderInterface> compute_interface(const ComputePipelineDesc& desc);
+
 struct RasterPipeline;
 struct RasterPipelineDesc;
 
+// Vulkan objects are null in a description-only pipeline (FrameGraph without a context).
 struct ComputePipeline {
     VkPipeline pipeline = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
     ComputePipelineDesc desc;
+    ShaderInterface interface;  // compute_interface(desc)
 };
 
 class PipelineCache {

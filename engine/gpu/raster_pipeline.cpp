@@ -29,6 +29,17 @@ Result<VkShaderModule> make_module(VkDevice device, const std::string& name) {
 }
 }  // namespace
 
+Result<ShaderInterface> raster_interface(const RasterPipelineDesc& desc) {
+    auto vs = reflect_shader(desc.vertex_shader);
+    if (!vs) return vs.error();
+    auto fs = reflect_shader(desc.fragment_shader);
+    if (!fs) return fs.error();
+    auto merged = merge_stages(*vs, *fs);
+    if (!merged) return merged.error();
+    if (auto ok = check_layout(*merged, desc.bindings); !ok) return ok.error();
+    return merged;
+}
+
 void destroy_raster_pipeline(VkDevice device, RasterPipeline& p) {
     if (p.pipeline) vkDestroyPipeline(device, p.pipeline, nullptr);
     if (p.layout) vkDestroyPipelineLayout(device, p.layout, nullptr);
@@ -38,6 +49,8 @@ void destroy_raster_pipeline(VkDevice device, RasterPipeline& p) {
 
 Result<RasterPipeline> create_raster_pipeline(Context& context, VkPipelineCache cache, const RasterPipelineDesc& desc) {
     VkDevice device = context.device();
+    auto interface = raster_interface(desc);
+    if (!interface) return interface.error();
     RasterPipeline p;
     p.desc = desc;
     const std::string name = desc.vertex_shader + "+" + desc.fragment_shader;
@@ -123,6 +136,7 @@ Result<RasterPipeline> create_raster_pipeline(Context& context, VkPipelineCache 
     context.set_name(VK_OBJECT_TYPE_PIPELINE, uint64_t(p.pipeline), name);
     context.set_name(VK_OBJECT_TYPE_PIPELINE_LAYOUT, uint64_t(p.layout), name + ".layout");
     context.set_name(VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, uint64_t(p.set_layout), name + ".set_layout");
+    p.interface = std::move(*interface);
     return p;
 }
 

@@ -34,11 +34,17 @@ struct RasterPipelineDesc {
     bool operator<(const RasterPipelineDesc& other) const;
 };
 
+// Both stages' bindings (reflected from the embedded SPIR-V, merged), checked against
+// desc.bindings. Needs no device. Errors: a shader not compiled in, bindings that disagree.
+Result<ShaderInterface> raster_interface(const RasterPipelineDesc& desc);
+
+// Vulkan objects are null in a description-only pipeline (FrameGraph without a context).
 struct RasterPipeline {
     VkPipeline pipeline = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
     RasterPipelineDesc desc;
+    ShaderInterface interface;  // raster_interface(desc)
 };
 
 // Builds one pipeline (PipelineCache::raster caches them). Errors: a shader missing from the

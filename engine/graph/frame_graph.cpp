@@ -38,7 +38,20 @@ FrameGraph::FrameGraph(gpu::Context* context, TransientPool* pool) : m_context(c
 FrameGraph::~FrameGraph() = default;
 
 const gpu::ComputePipeline* FrameGraph::compute_pipeline(const gpu::ComputePipelineDesc& desc) {
-    if (!m_context) return nullptr;
+    if (!m_context) {
+        auto& described = m_described_compute[desc];
+        if (!described) {
+            auto interface = gpu::compute_interface(desc);
+            if (!interface) {
+                std::fprintf(stderr, "headon: fatal: %s\n", interface.error().reason.c_str());
+                std::abort();
+            }
+            described = std::make_unique<gpu::ComputePipeline>();
+            described->desc = desc;
+            described->interface = std::move(*interface);
+        }
+        return described.get();
+    }
     auto pipeline = m_context->pipelines().compute(desc);
     if (!pipeline) {
         std::fprintf(stderr, "headon: fatal: %s\n", pipeline.error().reason.c_str());
@@ -47,7 +60,10 @@ const gpu::ComputePipeline* FrameGraph::compute_pipeline(const gpu::ComputePipel
     return *pipeline;
 }
 
-void FrameGraph::fail(const std::string& message) { m_errors.push_back(message); }
+void FrameGraph::fail(const std::string& message) {
+    // A pass dispatching in a loop would repeat the same misuse once per dispatch.
+    if (std::find(m_errors.begin(), m_errors.end(), message) == m_errors.end()) m_errors.push_back(message);
+}
 
 uint32_t FrameGraph::add_resource(ResourceNode node) {
     m_resources.push_back(std::move(node));
@@ -439,14 +455,16 @@ void PassContext::dispatch(const gpu::ComputePipeline* pipeline, std::initialize
                            const void* push_constants, uint32_t push_bytes, glm::uvec3 groups) {
     bool ok = true;
     for (const Binding& b : bindings) ok = check_declared(b.index, b.version, b.kind == Binding::Kind::image) && ok;
+    // Unit tests dry-run dispatches without a pipeline; every real one has one.
+    if (ok && pipeline)
+        ok = check_bindings(pipeline->desc.shader, pipeline->desc.bindings, pipeline->interface, bindings);
     if (!ok || dry_run()) return;
     if (!pipeline) {
         std::fprintf(stderr, "headon: fatal: pass '%s' dispatches without a pipeline\n", pass_name().c_str());
         std::abort();
     }
     vkCmdBindPipeline(m_cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->pipeline);
-    push_bindings(VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->layout, pipeline->desc.bindings, pipeline->desc.shader,
-                  bindings);
+    push_bindings(VK_PIPELINE_BIND_POINT_COMPUTE, pipeline->layout, pipeline->desc.bindings, bindings);
     if (push_bytes)
         vkCmdPushConstants(m_cmd, pipeline->layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, push_bytes, push_constants);
     vkCmdDispatch(m_cmd, groups.x, groups.y, groups.z);
@@ -467,13 +485,10 @@ void PassContext::fill_buffer(BufferHandle dst, uint32_t value) {
     vkCmdFillBuffer(m_cmd, m_graph.m_resources[dst.index].buffer->handle(), 0, VK_WHOLE_SIZE, value);
 }
 
-// Pushes one descriptor per binding, typed by the pipeline layout's binding kinds.
+// Pushes one descriptor per binding, typed by the pipeline layout's binding kinds (check_bindings
+// has matched the handles to the layout).
 void PassContext::push_bindings(VkPipelineBindPoint bind_point, VkPipelineLayout layout,
-                                const std::vector<gpu::BindingKind>& kinds, const std::string& shader,
-                                std::initializer_list<Binding> bindings) {
-    if (bindings.size() != kinds.size())
-        fatal("pass '" + pass_name() + "' binds " + std::to_string(bindings.size()) + " resources, " + shader +
-              " expects " + std::to_string(kinds.size()));
+                                const std::vector<gpu::BindingKind>& kinds, std::initializer_list<Binding> bindings) {
     if (bindings.size() == 0) return;
     std::vector<VkWriteDescriptorSet> writes(bindings.size());
     std::vector<VkDescriptorBufferInfo> buffer_infos(bindings.size());

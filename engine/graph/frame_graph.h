@@ -1,7 +1,8 @@
 #pragma once
 // The frame graph (design §4). A frame is described as passes that declare every resource access
 // in a setup function and record commands in an execute function. compile() validates the
-// declarations (stale handles, undeclared accesses, reads of never-written transients), culls passes
+// declarations (stale handles, undeclared accesses, reads of never-written transients, dispatch and
+// draw bindings against the shaders' SPIR-V: count, kind, read-only versus written), culls passes
 // nothing consumes, keeps declaration order (always a valid topological order, because a handle can
 // only be obtained from an earlier pass) and derives every synchronization2 barrier. execute()
 // records one command buffer per run of GPU passes — one submit per frame unless a host pass splits
@@ -12,6 +13,7 @@
 // functions are dry-run during compile() to catch undeclared accesses.
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -157,9 +159,13 @@ private:
         : m_graph(graph), m_pass(pass), m_cmd(cmd), m_dry_run(dry_run) {}
     bool check_declared(uint32_t index, uint32_t version, bool image);
     bool check_declared_as(uint32_t index, uint32_t version, Access access);
+    // Checks a dispatch's or draw's handles against the pipeline: one per layout binding, each of
+    // the binding's kind, declared with an access of that kind, and read-only / written as the
+    // shader's SPIR-V says. During the dry run a mismatch is a compile() error, later fatal.
+    bool check_bindings(const std::string& pipeline, const std::vector<gpu::BindingKind>& layout,
+                        const gpu::ShaderInterface& shader, std::initializer_list<Binding> bindings);
     void push_bindings(VkPipelineBindPoint bind_point, VkPipelineLayout layout,
-                       const std::vector<gpu::BindingKind>& kinds, const std::string& shader,
-                       std::initializer_list<Binding> bindings);
+                       const std::vector<gpu::BindingKind>& kinds, std::initializer_list<Binding> bindings);
     [[noreturn]] void fatal(const std::string& message) const;
     FrameGraph& m_graph;
     uint32_t m_pass;
@@ -210,8 +216,10 @@ public:
                       std::function<void(const std::byte* data, size_t size)> done);
 
     // The context passes are built for (null in compile-only tests), and a cached compute pipeline
-    // for it: null without a context; a pipeline that cannot be built (a shader missing from the
-    // binary) aborts, because that is a build error, not an input error.
+    // for it. Without a context it is description-only (no Vulkan objects, the shader interface
+    // reflected from the embedded SPIR-V), so compile() checks dispatch bindings in GPU-free tests.
+    // A pipeline that cannot be built (a shader missing from the binary, a layout that disagrees
+    // with the shader) aborts, because that is a build error, not an input error.
     gpu::Context* context() const { return m_context; }
     const gpu::ComputePipeline* compute_pipeline(const gpu::ComputePipelineDesc& desc);
     const gpu::RasterPipeline* raster_pipeline(const gpu::RasterPipelineDesc& desc);
@@ -299,6 +307,9 @@ private:
     std::vector<Readback> m_readbacks;
     bool m_compiled = false;
     Profile m_profile;
+    // Description-only pipelines of a graph without a context.
+    std::map<gpu::ComputePipelineDesc, std::unique_ptr<gpu::ComputePipeline>> m_described_compute;
+    std::vector<std::unique_ptr<gpu::RasterPipeline>> m_described_raster;
 };
 
 }  // namespace headon::graph

@@ -26,7 +26,20 @@ uint32_t texel_bytes(VkFormat format) {
 }  // namespace
 
 const gpu::RasterPipeline* FrameGraph::raster_pipeline(const gpu::RasterPipelineDesc& desc) {
-    if (!m_context) return nullptr;
+    if (!m_context) {
+        for (const auto& p : m_described_raster)
+            if (!(p->desc < desc) && !(desc < p->desc)) return p.get();
+        auto interface = gpu::raster_interface(desc);
+        if (!interface) {
+            std::fprintf(stderr, "headon: fatal: %s\n", interface.error().reason.c_str());
+            std::abort();
+        }
+        auto described = std::make_unique<gpu::RasterPipeline>();
+        described->desc = desc;
+        described->interface = std::move(*interface);
+        m_described_raster.push_back(std::move(described));
+        return m_described_raster.back().get();
+    }
     auto pipeline = m_context->pipelines().raster(desc);
     if (!pipeline) {
         std::fprintf(stderr, "headon: fatal: %s\n", pipeline.error().reason.c_str());
@@ -121,11 +134,12 @@ void PassContext::draw(const gpu::RasterPipeline* pipeline, std::initializer_lis
     }
     bool ok = true;
     for (const Binding& b : bindings) ok = check_declared(b.index, b.version, b.kind == Binding::Kind::image) && ok;
+    if (ok && pipeline)
+        ok = check_bindings(pipeline->interface.shader, pipeline->desc.bindings, pipeline->interface, bindings);
     if (!ok || dry_run()) return;
     if (!pipeline) fatal("pass '" + pass_name() + "' draws without a pipeline");
     vkCmdBindPipeline(m_cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->pipeline);
-    push_bindings(VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->layout, pipeline->desc.bindings,
-                  pipeline->desc.vertex_shader, bindings);
+    push_bindings(VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline->layout, pipeline->desc.bindings, bindings);
     if (push_bytes)
         vkCmdPushConstants(m_cmd, pipeline->layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                            push_bytes, push_constants);

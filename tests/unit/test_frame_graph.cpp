@@ -1,4 +1,6 @@
 // Frame-graph compilation without a GPU: culling, ordering, derived barriers and misuse reports.
+#include <functional>
+
 #include <gtest/gtest.h>
 
 #include "engine/graph/frame_graph.h"
@@ -225,4 +227,178 @@ TEST(FrameGraph, ReadOnlyAccessCannotBeAWrite) {
     auto result = graph.compile();
     ASSERT_FALSE(result.ok());
     EXPECT_NE(result.error().reason.find("read-only"), std::string::npos) << result.error().reason;
+}
+
+// ---- dispatch bindings against the shader's SPIR-V (reflected without a GPU) ----------------------
+
+namespace {
+
+// depth/downsample, reflected from the embedded SPIR-V: set 0 binding 0 is `readonly buffer In`,
+// binding 1 `writeonly buffer Out`.
+const gpu::ComputePipelineDesc k_downsample{
+    .shader = "depth/downsample", .bindings = {gpu::BindingKind::storage_buffer, gpu::BindingKind::storage_buffer}};
+
+struct Downsample {
+    BufferHandle fine, coarse;
+};
+
+// One live pass, "test.downsample", over two imported buffers "test.fine" and "test.coarse":
+// `setup` declares them, `execute` dispatches depth/downsample.
+Result<void> compile_downsample(
+    const std::function<void(PassBuilder&, BufferHandle fine, BufferHandle coarse, Downsample&)>& setup,
+    const std::function<void(const Downsample&, PassContext&, const gpu::ComputePipeline*)>& execute) {
+    FrameGraph graph(nullptr, nullptr);
+    const gpu::ComputePipeline* pipeline = graph.compute_pipeline(k_downsample);
+    EXPECT_NE(pipeline, nullptr) << "a graph without a context still describes its pipelines";
+    BufferHandle fine = graph.import_virtual_buffer("test.fine", 64);
+    BufferHandle coarse = graph.import_virtual_buffer("test.coarse", 16);
+    graph.add_pass<Downsample>(
+        "test.downsample", PassKind::compute,
+        [&](PassBuilder& b, Downsample& d) {
+            setup(b, fine, coarse, d);
+            b.side_effect();
+        },
+        [pipeline, execute](const Downsample& d, PassContext& ctx) { execute(d, ctx, pipeline); });
+    return graph.compile();
+}
+
+void declare_as_the_shader_does(PassBuilder& b, BufferHandle fine, BufferHandle coarse, Downsample& d) {
+    d.fine = b.read(fine);
+    d.coarse = b.write(coarse);
+}
+
+#define EXPECT_REASON(result, text) \
+    EXPECT_NE((result).error().reason.find(text), std::string::npos) << (result).error().reason
+
+}  // namespace
+
+TEST(FrameGraphBindings, DispatchMatchingTheShaderCompiles) {
+    auto result = compile_downsample(declare_as_the_shader_does, [](const Downsample& d, PassContext& ctx,
+                                                                    const gpu::ComputePipeline* p) {
+        ctx.dispatch(p, {d.fine, d.coarse}, nullptr, 0, {1, 1, 1});
+    });
+    EXPECT_TRUE(result.ok()) << result.error().reason;
+}
+
+TEST(FrameGraphBindings, OneHandleTooFewFailsCompileNamingPassAndBinding) {
+    auto result = compile_downsample(declare_as_the_shader_does, [](const Downsample& d, PassContext& ctx,
+                                                                    const gpu::ComputePipeline* p) {
+        ctx.dispatch(p, {d.fine}, nullptr, 0, {1, 1, 1});
+    });
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "pass 'test.downsample' binds 1 handle to depth/downsample, which has 2 bindings");
+    EXPECT_REASON(result, "set 0 binding 1 ('Out') of depth/downsample is left unbound");
+}
+
+TEST(FrameGraphBindings, OneHandleTooManyFailsCompile) {
+    auto result = compile_downsample(declare_as_the_shader_does, [](const Downsample& d, PassContext& ctx,
+                                                                    const gpu::ComputePipeline* p) {
+        ctx.dispatch(p, {d.fine, d.coarse, d.fine}, nullptr, 0, {1, 1, 1});
+    });
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "pass 'test.downsample' binds 3 handles to depth/downsample, which has 2 bindings");
+    EXPECT_REASON(result, "handle 2 ('test.fine') has no binding");
+}
+
+TEST(FrameGraphBindings, WritingAReadOnlyBindingFailsCompileNamingPassAndBinding) {
+    // Setup declares a write of test.fine, but binding 0 is `readonly`: the new version the graph
+    // would hand on is the old contents.
+    auto result = compile_downsample(
+        [](PassBuilder& b, BufferHandle fine, BufferHandle coarse, Downsample& d) {
+            d.fine = b.write(fine, Access::storage_read_write);
+            d.coarse = b.write(coarse);
+        },
+        [](const Downsample& d, PassContext& ctx, const gpu::ComputePipeline* p) {
+            ctx.dispatch(p, {d.fine, d.coarse}, nullptr, 0, {1, 1, 1});
+        });
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "pass 'test.downsample' declares a write of 'test.fine' (storage_read_write) but binds it "
+                          "to set 0 binding 0 ('In') of depth/downsample, which the shader only reads");
+}
+
+TEST(FrameGraphBindings, ReadOnlyDeclarationOfABindingTheShaderWritesFailsCompile) {
+    // Setup declares test.coarse read-only, but binding 1 is written: no barrier would order the
+    // write against other readers.
+    auto result = compile_downsample(
+        [](PassBuilder& b, BufferHandle fine, BufferHandle coarse, Downsample& d) {
+            d.fine = b.read(fine);
+            d.coarse = b.read(coarse);
+        },
+        [](const Downsample& d, PassContext& ctx, const gpu::ComputePipeline* p) {
+            ctx.dispatch(p, {d.fine, d.coarse}, nullptr, 0, {1, 1, 1});
+        });
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "pass 'test.downsample' declares 'test.coarse' read-only (storage_read) but binds it to "
+                          "set 0 binding 1 ('Out') of depth/downsample, which the shader writes");
+}
+
+TEST(FrameGraphBindings, SwappedHandlesReportBothBindings) {
+    auto result = compile_downsample(declare_as_the_shader_does, [](const Downsample& d, PassContext& ctx,
+                                                                    const gpu::ComputePipeline* p) {
+        ctx.dispatch(p, {d.coarse, d.fine}, nullptr, 0, {1, 1, 1});
+    });
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "declares a write of 'test.coarse' (storage_write) but binds it to set 0 binding 0 ('In')");
+    EXPECT_REASON(result, "declares 'test.fine' read-only (storage_read) but binds it to set 0 binding 1 ('Out')");
+}
+
+TEST(FrameGraphBindings, AccessOfTheWrongDescriptorKindFailsCompile) {
+    auto result = compile_downsample(
+        [](PassBuilder& b, BufferHandle fine, BufferHandle coarse, Downsample& d) {
+            d.fine = b.read(fine, Access::uniform_read);
+            d.coarse = b.write(coarse);
+        },
+        [](const Downsample& d, PassContext& ctx, const gpu::ComputePipeline* p) {
+            ctx.dispatch(p, {d.fine, d.coarse}, nullptr, 0, {1, 1, 1});
+        });
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "declares 'test.fine' uniform_read but binds it to set 0 binding 0 ('In') of "
+                          "depth/downsample, a storage buffer");
+}
+
+TEST(FrameGraphBindings, DiscardingContentsTheShaderReadsFailsCompile) {
+    // registration/splat: binding 1 is `buffer Nearest`, cleared by an earlier pass and then
+    // atomicMin-ed: storage_write would let the graph cull the clear.
+    FrameGraph graph(nullptr, nullptr);
+    const gpu::ComputePipeline* splat = graph.compute_pipeline(
+        {.shader = "registration/splat",
+         .bindings = {gpu::BindingKind::storage_buffer, gpu::BindingKind::storage_buffer}});
+    BufferHandle depth = graph.import_virtual_buffer("test.depth", 64);
+    graph.add_pass<Two>(
+        "test.splat", PassKind::compute,
+        [&](PassBuilder& b, Two& d) {
+            d.in = b.read(depth);
+            d.out = b.write(b.create_buffer({.size = 64, .name = "test.nearest"}), Access::storage_write);
+            b.side_effect();
+        },
+        [splat](const Two& d, PassContext& ctx) { ctx.dispatch(splat, {d.in, d.out}, nullptr, 0, {1, 1, 1}); });
+    auto result = graph.compile();
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "pass 'test.splat' declares 'test.nearest' storage_write");
+    EXPECT_REASON(result, "set 0 binding 1 ('Nearest') of registration/splat, which the shader also reads");
+}
+
+TEST(FrameGraphBindings, ImageHandleOnABufferBindingFailsCompile) {
+    FrameGraph graph(nullptr, nullptr);
+    const gpu::ComputePipeline* upload = graph.compute_pipeline(
+        {.shader = "raster/texture_upload",
+         .bindings = {gpu::BindingKind::storage_buffer, gpu::BindingKind::storage_image}});
+    struct Data {
+        ImageHandle image;
+        BufferHandle texels;
+    };
+    BufferHandle texels = graph.import_virtual_buffer("test.texels", 64);
+    graph.add_pass<Data>(
+        "test.upload", PassKind::compute,
+        [&](PassBuilder& b, Data& d) {
+            d.texels = b.read(texels);
+            d.image = b.write(b.create_image({.width = 4, .height = 4, .name = "test.image"}));
+            b.side_effect();
+        },
+        [upload](const Data& d, PassContext& ctx) { ctx.dispatch(upload, {d.image, d.texels}, nullptr, 0, {1, 1, 1}); });
+    auto result = graph.compile();
+    ASSERT_FALSE(result.ok());
+    EXPECT_REASON(result, "pass 'test.upload' binds image 'test.image' to set 0 binding 0 ('Texels') of "
+                          "raster/texture_upload, a storage buffer");
+    EXPECT_REASON(result, "binds buffer 'test.texels' to set 0 binding 1 ('target')");
 }
