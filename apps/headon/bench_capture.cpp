@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/headon/commands.h"
+#include "apps/headon/progress.h"
 #include "apps/headon/gpu_setup.h"
 #include "engine/capture/frame_upload.h"
 #include "engine/io/atomic_file.h"
@@ -31,15 +32,11 @@ double quantile(std::vector<double> v, double q) {
 int run_bench_capture(Args& args) {
     auto json_path = args.value("--json");
     const std::string dir = args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");
-    const int frames = args.integer("--frames", 300);
-    const int capacity = args.integer("--queue", 2);
+    const int frames = args.integer("--frames", 300, 20, 100'000);  // p99 needs a few tens of samples
+    const int capacity = args.integer("--queue", 2, 1, 64);
     auto gpu = open_gpu(args, "bench --capture");
     if (!args.finish("bench --capture") || args.failed()) return 2;
     if (!gpu) return 1;
-    if (frames < 20 || frames > 100'000 || capacity < 1 || capacity > 64) {
-        std::fprintf(stderr, "headon bench --capture: --frames must be in [20, 100000] and --queue in [1, 64]\n");
-        return 2;
-    }
     // loop=1: a 100-frame folder plays on with increasing timestamps, as a camera would.
     auto source = capture::open_source("file:" + dir + "?pace=realtime&loop=1");
     if (!source) {
@@ -63,9 +60,11 @@ int run_bench_capture(Args& args) {
     }
     std::vector<double> total, decode, wait, upload, gpu_ms;
     int warmup = 5;
+    Progress progress("headon bench --capture: frame", size_t(frames));
     while (int(total.size()) < frames) {
         auto f = queue.pop(std::chrono::milliseconds(5000));
         if (!f) {
+            progress.end_line();
             std::fprintf(stderr, "headon bench --capture: the source stopped: %s\n", queue.closed_reason().c_str());
             return 1;
         }
@@ -88,7 +87,7 @@ int run_bench_capture(Args& args) {
         wait.push_back(double(popped - f->queued_us) * 1e-3);
         upload.push_back(double(done - popped) * 1e-3);
         gpu_ms.push_back(g.profile().stage_ms("capture.upload"));
-        if (total.size() % 100 == 0) std::fprintf(stderr, "headon bench --capture: %zu frames\n", total.size());
+        progress.update(total.size());
     }
     (*source)->stop();
     const capture::FrameQueueStats stats = queue.stats();

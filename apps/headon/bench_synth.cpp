@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/headon/commands.h"
+#include "apps/headon/progress.h"
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
 #include "compute/synth/studio.h"
@@ -20,7 +21,7 @@
 namespace headon::cli {
 
 int run_bench_synth(Args& args) {
-    const int frames = args.integer("--frames", 300);
+    const int frames = args.integer("--frames", 300, 1, int(synth::k_max_frames));
     auto face_model_path = args.value("--face-model");
     std::filesystem::path ict = args.value("--ict").value_or(std::string(HEADON_SHARED_DIR) + "/assets/ict-facekit.tar.xz");
     auto out = args.value("--out");
@@ -28,10 +29,6 @@ int run_bench_synth(Args& args) {
     auto gpu = open_gpu(args, "bench");
     if (!args.finish("bench")) return 2;
     if (!gpu) return 1;
-    if (frames < 1 || frames > int(synth::k_max_frames)) {
-        std::fprintf(stderr, "headon bench: --frames %d is outside 1..%u\n", frames, synth::k_max_frames);
-        return 2;
-    }
     auto model = load_or_convert_face_model(face_model_path, ict, "bench");
     if (!model) {
         std::fprintf(stderr, "headon bench: the face model: %s\n", model.error().reason.c_str());
@@ -46,11 +43,10 @@ int run_bench_synth(Args& args) {
     options.out = dir;
     options.frames = uint32_t(frames);
     options.overwrite = out.has_value();
-    options.progress = [](uint32_t done, uint32_t total) {
-        if (done % 30 == 0 || done == total) std::fprintf(stderr, "\rheadon bench: synth frame %u/%u", done, total);
-        if (done == total) std::fprintf(stderr, "\n");
-    };
+    Progress progress("headon bench: synth frame", options.frames);
+    options.progress = [&](uint32_t done, uint32_t) { progress.update(done); };
     auto report = synth::write_synthetic_sequence(*gpu, *model, options);
+    progress.end_line();
     if (!out) {
         std::error_code ec;
         std::filesystem::remove_all(dir, ec);

@@ -5,7 +5,7 @@
 // time per frame with upload and depth conversion, and the GPU time of the tsdf.* passes), marching
 // cubes extracts the mesh (wall time with readback), and apps/bench/open3d_tsdf_peer.py does the
 // same with Debian's Open3D (python3-open3d 0.16 under /usr/bin/python3: PyPI's 0.20 legacy
-// ScalableTSDFVolume returns an empty mesh here, design §6) on the same depth images, after
+// ScalableTSDFVolume returns an empty mesh here, docs/performance.md, "Peers") on the same depth images, after
 // checking that its mesh is non-empty and lies where ours does. A benchmark, not a test.
 #include <unistd.h>
 
@@ -21,6 +21,7 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/progress.h"
 #include "compute/depth/depth_passes.h"
 #include "compute/depth/depth_upload.h"
 #include "compute/icp/icp_passes.h"
@@ -50,18 +51,15 @@ nlohmann::json rows(const glm::dmat4& m) {
 
 int run_bench_tsdf(Args& args) {
     const std::string sequence_dir = args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");
-    const int frame_count = args.integer("--frames", 100);
-    const double voxel = std::atof(args.value("--voxel").value_or("0.004").c_str());
-    const double max_depth = std::atof(args.value("--max-depth").value_or("1.5").c_str());
+    // The ranges of `headon reconstruct` (the TSDF's voxel sizes; a cut beyond the 0.1 m near cut).
+    const int frame_count = args.integer("--frames", 100, 1, 100'000);
+    const double voxel = args.number("--voxel", 0.004, NumberRange::closed(0.0005, 0.1, "m"));
+    const double max_depth = args.number("--max-depth", 1.5, NumberRange::above(0.1, 20.0, "m"));
     auto json_path = args.value("--json");
     const bool skip_open3d = args.flag("--no-open3d");
     auto gpu = open_gpu(args, "bench");
     if (!args.finish("bench")) return 2;
     if (!gpu) return 1;
-    if (frame_count < 1 || !(voxel > 0.0005 && voxel < 0.1) || !(max_depth > 0.2 && max_depth < 20)) {
-        std::fprintf(stderr, "headon bench: --frames ≥ 1, --voxel in (0.0005, 0.1) m, --max-depth in (0.2, 20) m\n");
-        return 2;
-    }
     auto source = io::open_rgbd_source(sequence_dir);
     if (!source) {
         std::fprintf(stderr, "headon bench: %s\n", source.error().reason.c_str());
@@ -93,16 +91,17 @@ int run_bench_tsdf(Args& args) {
             std::fprintf(stderr, "headon bench: %s\n", tracker.error().reason.c_str());
             return 1;
         }
+        Progress tracking("headon bench: tracking", frames.size());
         for (size_t i = 0; i < frames.size(); ++i) {
             auto step = (*tracker)->track(frames[i], nullptr);
             if (!step) {
+                tracking.end_line();
                 std::fprintf(stderr, "headon bench: tracking frame %d: %s\n", ids[i], step.error().reason.c_str());
                 return 1;
             }
             poses.push_back(step->camera_to_world);
-            std::fprintf(stderr, "\rheadon bench: tracking %zu/%zu", i + 1, frames.size());
+            tracking.update(i + 1);
         }
-        std::fprintf(stderr, "\n");
     }
 
     // Timed: integration at the known poses, then extraction.

@@ -136,24 +136,56 @@ nlohmann::json run_open3d(const std::filesystem::path& sequence, int frames) {
     return report.is_discarded() ? nlohmann::json(nullptr) : report;
 }
 
+void print_bench_help() {
+    std::puts(
+        "usage: headon bench [--tsdf | --synth | --capture] [options]   (docs/performance.md)\n"
+        "\n"
+        "headon bench [--sequence DIR] [--frames N] [--no-open3d] [--json FILE]\n"
+        "  per-pass GPU times of depth preprocessing and ICP odometry on real Kinect frames, against\n"
+        "  OpenCV and Open3D on the same frames\n"
+        "  --sequence DIR   a 7-Scenes folder (default ../shared/data/rgbd/7scenes_redkitchen)\n"
+        "  --frames N       frames to time, 22 .. 100000 (default 32; the first two are not timed)\n"
+        "  --no-open3d      skip the Open3D peer (its venv is set up on first use)\n"
+        "\n"
+        "headon bench --tsdf [--sequence DIR] [--frames N] [--voxel M] [--max-depth M] [--no-open3d] [--json FILE]\n"
+        "  TSDF integration and mesh extraction against Open3D's ScalableTSDFVolume\n"
+        "  --sequence DIR   a sequence folder or the 7-Scenes layout (default: as above)\n"
+        "  --frames N       1 .. 100000 (default 100)\n"
+        "  --voxel M        voxel size in metres, 0.0005 .. 0.1 (default 0.004)\n"
+        "  --max-depth M    depth cut in metres, above the 0.1 m near cut and at most 20 (default 1.5)\n"
+        "\n"
+        "headon bench --synth [--frames N] [--face-model FILE | --ict TARBALL] [--out DIR] [--json FILE]\n"
+        "  the time to write the body-calibration sequence with its ground truth\n"
+        "  --frames N       1 .. 100000 (default 300)\n"
+        "  --out DIR        keep the sequence there (default: a temporary folder, removed)\n"
+        "\n"
+        "headon bench --capture [--sequence DIR] [--frames N] [--queue N] [--json FILE]\n"
+        "  capture → GPU upload latency, 640x480 RGB-D played at 30 Hz (docs/capture.md)\n"
+        "  --frames N       timed frames, 20 .. 100000 (default 300)\n"
+        "  --queue N        latest-frame queue capacity, 1 .. 64 (default 2)\n"
+        "\n"
+        "every mode: --json FILE (the figures), --device INDEX|NAME, --validation");
+}
+
 }  // namespace
 
 int run_bench(Args& args) {
+    if (args.flag("--help")) {
+        print_bench_help();
+        return 0;
+    }
     if (args.flag("--capture")) return run_bench_capture(args);  // bench_capture.cpp
     if (args.flag("--synth")) return run_bench_synth(args);  // bench_synth.cpp
     if (args.flag("--tsdf")) return run_bench_tsdf(args);  // bench_tsdf.cpp
     auto json_path = args.value("--json");
     std::filesystem::path sequence_dir =
         args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");
-    int frame_count = args.integer("--frames", 32);
+    // At least 22: medians over ≥ 20 timed frames (the first two are not timed).
+    int frame_count = args.integer("--frames", 32, 22, 100'000);
     bool skip_open3d = args.flag("--no-open3d");
     auto gpu = open_gpu(args, "bench");
     if (!args.finish("bench")) return 2;
     if (!gpu) return 1;
-    if (frame_count < 22) {
-        std::fprintf(stderr, "headon bench: --frames must be at least 22 (medians over ≥ 20 timed frames)\n");
-        return 2;
-    }
     auto sequence = io::open_seven_scenes(sequence_dir);
     if (!sequence) {
         std::fprintf(stderr, "headon bench: %s\n", sequence.error().reason.c_str());

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/headon/commands.h"
+#include "apps/headon/progress.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/import/convert.h"
 #include "engine/io/import/importer.h"
@@ -26,51 +27,41 @@ void print_convert_help() {
         "        video (mp4, mkv, avi, ...: colour only), images (a folder of colour images)\n"
         "  --out DIR                 the sequence folder to write (appears only when complete)\n"
         "  --overwrite               replace DIR if it is a sequence folder\n"
-        "  --max-frames N            convert the first N frames only\n"
+        "  --max-frames N            convert the first N frames only (1 .. 100000000)\n"
         "  --verify                  read DIR back and compare every frame with the source, bit for bit\n"
         "  --json FILE               write frames, camera_poses, head_poses, verified_frames, mismatches\n"
         "  --skip-missing            tum: import the associated frames whose images exist\n"
-        "  --max-difference S        tum: rgb/depth association window in seconds (default 0.02)\n"
-        "  --groundtruth-tolerance S tum: pose interpolation window in seconds (default 0.02)\n"
-        "  --frame-offset N          biwi: original number of the first frame (default 3)\n"
-        "  --fps F                   images: frame rate (default 30); video: used if the file has none\n"
-        "  --color-intrinsics fx,fy,cx,cy   colour pinhole with integer pixel centres (OpenCV's convention)");
+        "  --max-difference S        tum: rgb/depth association window in seconds, above 0, at most 10\n"
+        "                            (default 0.02)\n"
+        "  --groundtruth-tolerance S tum: pose interpolation window in seconds, above 0, at most 10\n"
+        "                            (default 0.02)\n"
+        "  --frame-offset N          biwi: original number of the first frame, 0 .. 1000000 (default 3)\n"
+        "  --fps F                   images: frame rate, above 0, at most 1000 (default 30); video: used if\n"
+        "                            the file has none\n"
+        "  --color-intrinsics fx,fy,cx,cy   colour pinhole with integer pixel centres (OpenCV's convention);\n"
+        "                            fx, fy above 0");
 }
 
-bool parse_number(const std::string& text, double& out) {
-    char* end = nullptr;
-    out = std::strtod(text.c_str(), &end);
-    return end != text.c_str() && *end == '\0' && std::isfinite(out);
-}
-
+// fx,fy,cx,cy: focal lengths above 0, principal point within a generous margin of any image.
 bool parse_four(const std::string& text, std::array<double, 4>& out) {
     std::stringstream in(text);
     std::string part;
     size_t n = 0;
     while (std::getline(in, part, ',')) {
-        if (n >= 4 || !parse_number(part, out[n])) return false;
+        const NumberRange range = n < 2 ? NumberRange::above(0, 1e5) : NumberRange::closed(-1e5, 1e5);
+        if (n >= 4 || parse_number(part, range, out[n]) != NumberCheck::ok) return false;
         ++n;
     }
     return n == 4;
 }
 
-// One line per second at most, plus the last, so long conversions show progress without flooding logs.
-class Progress {
-public:
-    explicit Progress(const char* verb) : m_verb(verb) {}
-    void operator()(size_t done, size_t total) {
-        const auto now = std::chrono::steady_clock::now();
-        const bool last = total && done >= total;
-        if (!last && now - m_last < std::chrono::seconds(1)) return;
-        m_last = now;
-        if (total) std::fprintf(stderr, "headon convert: %s %zu/%zu frames\n", m_verb, done, total);
-        else std::fprintf(stderr, "headon convert: %s %zu frames\n", m_verb, done);
-    }
-
-private:
-    const char* m_verb;
-    std::chrono::steady_clock::time_point m_last{};
-};
+// The importers' (done, total) callback, total 0 while it is not known, on the shared progress line.
+io::ProgressCallback frame_progress(Progress& progress) {
+    return [&progress](size_t done, size_t total) {
+        progress.set_total(total);
+        progress.update(done, "frames");
+    };
+}
 
 }  // namespace
 
@@ -86,25 +77,18 @@ int run_convert(Args& args) {
     const bool verify = args.flag("--verify");
     io::ImportOptions options;
     options.skip_missing = args.flag("--skip-missing");
-    const int max_frames = args.integer("--max-frames", -1);
-    auto frame_offset = args.value("--frame-offset");
+    if (auto n = args.integer("--max-frames", 1, 100'000'000)) options.max_frames = size_t(*n);
+    if (auto n = args.integer("--frame-offset", 0, 1'000'000)) options.frame_offset = int(*n);
+    options.max_difference_s = args.number("--max-difference", options.max_difference_s, NumberRange::above(0, 10, "s"));
+    options.groundtruth_tolerance_s =
+        args.number("--groundtruth-tolerance", options.groundtruth_tolerance_s, NumberRange::above(0, 10, "s"));
+    options.fps = args.number("--fps", options.fps, NumberRange::above(0, 1000, "frames/s"));
     bool bad = false;
-    auto number_option = [&](const char* name, double& target, bool positive) {
-        if (auto text = args.value(name)) {
-            if (!parse_number(*text, target) || (positive && target <= 0)) {
-                std::fprintf(stderr, "headon convert: %s expects a positive number, got '%s'\n", name, text->c_str());
-                bad = true;
-            }
-        }
-    };
-    number_option("--max-difference", options.max_difference_s, true);
-    number_option("--groundtruth-tolerance", options.groundtruth_tolerance_s, true);
-    number_option("--fps", options.fps, true);
     if (auto text = args.value("--color-intrinsics")) {
         std::array<double, 4> k{};
-        if (!parse_four(*text, k) || k[0] <= 0 || k[1] <= 0) {
-            std::fprintf(stderr, "headon convert: --color-intrinsics expects fx,fy,cx,cy with fx, fy > 0, got '%s'\n",
-                         text->c_str());
+        if (!parse_four(*text, k)) {
+            std::fprintf(stderr, "headon convert: --color-intrinsics expects fx,fy,cx,cy (fx, fy in (0, 100000], "
+                         "cx, cy in [-100000, 100000]), got '%s'\n", text->c_str());
             bad = true;
         }
         options.color_intrinsics = k;
@@ -122,30 +106,15 @@ int run_convert(Args& args) {
                      kind->c_str());
         return 2;
     }
-    if (max_frames == 0 || max_frames < -1) {
-        std::fprintf(stderr, "headon convert: --max-frames must be at least 1\n");
-        return 2;
-    }
-    if (max_frames > 0) options.max_frames = size_t(max_frames);
-    if (frame_offset) {
-        char* end = nullptr;
-        const long offset = std::strtol(frame_offset->c_str(), &end, 10);
-        if (end == frame_offset->c_str() || *end != '\0' || offset < 0 || offset > 1000000) {
-            std::fprintf(stderr, "headon convert: --frame-offset expects a frame number, got '%s'\n",
-                         frame_offset->c_str());
-            return 2;
-        }
-        options.frame_offset = int(offset);
-    }
-
     const auto start = std::chrono::steady_clock::now();
     auto importer = io::open_importer(*kind, *source, options);
     if (!importer) {
         std::fprintf(stderr, "headon convert: %s\n", importer.error().reason.c_str());
         return 1;
     }
-    Progress written("wrote");
-    auto frames = io::convert_to_sequence(**importer, *out, {.overwrite = overwrite, .progress = std::ref(written)});
+    Progress written("headon convert: wrote", 0);
+    auto frames = io::convert_to_sequence(**importer, *out, {.overwrite = overwrite, .progress = frame_progress(written)});
+    written.end_line();
     if (!frames) {
         std::fprintf(stderr, "headon convert: %s\n", frames.error().reason.c_str());
         return 1;
@@ -183,8 +152,9 @@ int run_convert(Args& args) {
             std::fprintf(stderr, "headon convert: verify: %s\n", fresh.error().reason.c_str());
             return 1;
         }
-        Progress checked("verified");
-        auto result = io::verify_against_source(**fresh, *sequence, std::ref(checked));
+        Progress checked("headon convert: verified", 0);
+        auto result = io::verify_against_source(**fresh, *sequence, frame_progress(checked));
+        checked.end_line();
         if (!result) {
             std::fprintf(stderr, "headon convert: verify: %s\n", result.error().reason.c_str());
             return 1;

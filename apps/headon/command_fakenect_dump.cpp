@@ -12,10 +12,10 @@ namespace headon::cli {
 int run_fakenect_dump(Args& args) {
     auto from = args.value("--from");
     auto out = args.value("--out");
-    const int frames = args.integer("--frames", 0);
+    const int frames = args.integer("--frames", 0, 0, 100'000'000);  // 0: all
     if (!args.finish("fakenect-dump") || args.failed()) return 2;
-    if (!from || !out || frames < 0) {
-        std::fprintf(stderr, "usage: headon fakenect-dump --from DIR --out DUMP [--frames N ≥ 0]\n");
+    if (!from || !out) {
+        std::fprintf(stderr, "usage: headon fakenect-dump --from DIR --out DUMP [--frames N in 0 .. 100000000, 0: all]\n");
         return 2;
     }
     auto stats = capture::write_fakenect_dump(*from, *out, {.max_frames = size_t(frames)});

@@ -1,14 +1,13 @@
 // `headon model convert --ict DIR_OR_TARBALL --out face_model.glb [--json FILE]`: converts the ICT
 // Face Model into the engine's runtime file (compute/face/ict_convert.h), with progress, the
 // self-check's maximum error and the file size.
-#include <unistd.h>
-
 #include <cstdio>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/headon/commands.h"
+#include "apps/headon/progress.h"
 #include "compute/face/ict_convert.h"
 #include "engine/io/atomic_file.h"
 
@@ -25,24 +24,6 @@ void print_model_help() {
         "  --json FILE   write max_error_m, file_bytes, seconds and the mesh's counts");
 }
 
-// One line per stage; while reading, the same line is redrawn on a terminal and printed every 20
-// files otherwise, so that logs stay short.
-void print_progress(const face::IctProgress& p) {
-    static const bool terminal = ::isatty(STDERR_FILENO);
-    if (p.stage == "reading") {
-        const bool last = p.done == p.total;
-        if (terminal) {
-            std::fprintf(stderr, "\rreading OBJ files %3zu/%zu %-28s", p.done, p.total, p.file.c_str());
-            if (last) std::fputc('\n', stderr);
-        } else if (p.done % 20 == 0 || last) {
-            std::fprintf(stderr, "reading OBJ files %zu/%zu %s\n", p.done, p.total, p.file.c_str());
-        }
-    } else {
-        std::fprintf(stderr, "%s %s\n", p.stage.c_str(), p.file.c_str());
-    }
-    std::fflush(stderr);
-}
-
 int run_model_convert(Args& args) {
     auto input = args.value("--ict");
     auto output = args.value("--out");
@@ -53,7 +34,19 @@ int run_model_convert(Args& args) {
         print_model_help();
         return 2;
     }
-    auto report = face::convert_ict({.input = *input, .output = *output, .progress = print_progress});
+    // One line per stage; the OBJ files read share one progress line (apps/headon/progress.h).
+    Progress reading("reading OBJ files", 0);
+    auto progress = [&reading](const face::IctProgress& p) {
+        if (p.stage == "reading") {
+            reading.set_total(p.total);
+            reading.update(p.done, "%s", p.file.c_str());
+        } else {
+            reading.end_line();
+            std::fprintf(stderr, "%s %s\n", p.stage.c_str(), p.file.c_str());
+        }
+    };
+    auto report = face::convert_ict({.input = *input, .output = *output, .progress = progress});
+    reading.end_line();
     if (!report) {
         std::fprintf(stderr, "headon model convert: %s\n", report.error().reason.c_str());
         return 1;

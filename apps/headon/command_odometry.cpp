@@ -13,6 +13,7 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/progress.h"
 #include "compute/eval/trajectory_metrics.h"
 #include "compute/icp/odometry.h"
 #include "compute/tsdf/model_tracker.h"
@@ -24,21 +25,25 @@ namespace headon::cli {
 
 namespace {
 
+// Frame ids: 7-Scenes and sequence folders number frames from 0; ten million is days at 30 Hz.
+constexpr int k_max_frame_id = 10'000'000;
+
 void print_odometry_help() {
     std::puts(
         "usage: headon odometry --sequence DIR [options]\n"
         "  --sequence DIR        a sequence folder (DIR/sequence.json, docs/formats.md), or the 7-Scenes\n"
         "                        layout: DIR/frames/frame-NNNNNN.{depth.png,color.jpg,pose.txt}\n"
-        "  --first N --last M    frame ids to use (default: all)\n"
+        "  --first N --last M    frame ids to use, 0 .. 10000000 (default: all)\n"
         "  --method M            point-to-plane (default) or hybrid (adds the photometric term)\n"
         "  --mode M              frame-to-frame (default), keyframe, or frame-to-model (ICP against the\n"
         "                        TSDF model ray-cast at the previous pose, then fusion; point-to-plane)\n"
-        "  --voxel M             frame-to-model: TSDF voxel size in metres (default 0.01)\n"
-        "  --max-blocks N        frame-to-model: TSDF capacity in 8³-voxel blocks (default and most 32768)\n"
+        "  --voxel M             frame-to-model: TSDF voxel size in metres, 0.0005 .. 0.1 (default 0.01)\n"
+        "  --max-blocks N        frame-to-model: TSDF capacity in 8³-voxel blocks, 16 .. 32768 (default 32768)\n"
         "  --json FILE           write frames, ate_rmse_m, rpe_trans_m, rpe_rot_deg, ms_per_frame\n"
         "  --trajectory FILE     write the estimated trajectory (TUM format; the sequence's timestamps,\n"
         "                        7-Scenes: frame id / 30 Hz)\n"
-        "  --bilateral-radius R  depth filter window (2R+1)², 0 = no smoothing (default 0, see docs/accuracy.md)\n"
+        "  --bilateral-radius R  depth filter window (2R+1)², 0 .. 8, 0 = no smoothing (default 0, see\n"
+        "                        docs/accuracy.md)\n"
         "  --device D --validation");
 }
 
@@ -56,16 +61,16 @@ int run_odometry(Args& args) {
         return 0;
     }
     auto sequence_dir = args.value("--sequence");
-    int first = args.integer("--first", -1);
-    int last = args.integer("--last", -1);
+    int first = args.integer("--first", -1, 0, k_max_frame_id);
+    int last = args.integer("--last", -1, 0, k_max_frame_id);
     std::string method = args.value("--method").value_or("point-to-plane");
     std::string mode = args.value("--mode").value_or("frame-to-frame");
     auto json_path = args.value("--json");
     auto trajectory_path = args.value("--trajectory");
     icp::OdometryParams params;
-    params.depth.bilateral_radius = args.integer("--bilateral-radius", params.depth.bilateral_radius);
-    const double voxel = std::atof(args.value("--voxel").value_or("0.01").c_str());
-    const int max_blocks = args.integer("--max-blocks", 32768);
+    params.depth.bilateral_radius = args.integer("--bilateral-radius", params.depth.bilateral_radius, 0, 8);
+    const double voxel = args.number("--voxel", 0.01, NumberRange::closed(0.0005, 0.1, "m"));
+    const int max_blocks = args.integer("--max-blocks", 32768, 16, int(tsdf::k_max_blocks));
     bool frame_to_model = false;
     auto gpu = open_gpu(args, "odometry");
     if (!args.finish("odometry")) return 2;
@@ -121,9 +126,11 @@ int run_odometry(Args& args) {
     std::unique_ptr<icp::RgbdOdometry> odometry;
     std::unique_ptr<tsdf::ModelTracker> tracker;
     bool have_groundtruth = true;
+    Progress progress("headon odometry: frame", ids.size());
     for (size_t i = 0; i < ids.size(); ++i) {
         auto frame = (*source)->load(ids[i], with_color);
         if (!frame) {
+            progress.end_line();
             std::fprintf(stderr, "headon odometry: %s\n", frame.error().reason.c_str());
             return 1;
         }
@@ -156,14 +163,13 @@ int run_odometry(Args& args) {
         auto step = frame_to_model ? tracker->track(frame->depth_mm, nullptr)
                                    : odometry->track(frame->depth_mm, with_color ? &frame->color : nullptr);
         if (!step) {
+            progress.end_line();
             std::fprintf(stderr, "headon odometry: frame %d: %s\n", ids[i], step.error().reason.c_str());
             return 1;
         }
         estimated.push_back(step->camera_to_world);
         if (i > 0) frame_ms.push_back(step->wall_ms);
-        if (i % 20 == 0 || i + 1 == ids.size())
-            std::fprintf(stderr, "headon odometry: frame %zu/%zu (%d), %.1f ms, %.0f inliers\n", i + 1, ids.size(),
-                         ids[i], step->wall_ms, step->inliers);
+        progress.update(i + 1, "(%d), %.1f ms, %.0f inliers", ids[i], step->wall_ms, step->inliers);
     }
     if (gpu->validation_message_count()) {
         std::fprintf(stderr, "headon odometry: %u validation message(s)\n", gpu->validation_message_count());

@@ -13,6 +13,7 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/progress.h"
 #include "apps/headon/reconstruct_eval.h"
 #include "compute/common/gpu_run.h"
 #include "compute/mesh/marching_cubes.h"
@@ -30,21 +31,30 @@ namespace headon::cli {
 
 namespace {
 
+// Option ranges (the help text states them). The voxel range is the one the TSDF volume accepts
+// (compute/tsdf/tsdf_volume.cpp); the depth cut must lie beyond the 0.1 m near cut.
+const NumberRange k_voxel_range = NumberRange::closed(0.0005, 0.1, "m");
+const NumberRange k_max_depth_range = NumberRange::above(0.1, 20.0, "m");
+constexpr int k_max_frame_id = 10'000'000, k_min_blocks = 16, k_max_triangles = 1'000'000'000;
+
 void print_reconstruct_help() {
     std::puts(
         "usage: headon reconstruct --sequence DIR --out MESH [options]\n"
         "  --sequence DIR        a sequence folder (docs/formats.md) or the 7-Scenes layout\n"
         "  --out MESH            the mesh: .ply (binary, with normals if any) or .glb; next to it\n"
         "                        <stem>.poses.txt (TUM, camera to first camera) and <stem>.png (a picture)\n"
-        "  --voxel M             TSDF voxel size in metres (default 0.004)\n"
-        "  --max-depth M         depth cut in metres: farther samples are ignored (foreground; default 4)\n"
-        "  --first N --last M    frame ids to use (default: all)\n"
-        "  --max-blocks N        TSDF capacity in 8³-voxel blocks (default and most 32768)\n"
+        "  --voxel M             TSDF voxel size in metres, 0.0005 .. 0.1 (default 0.004)\n"
+        "  --max-depth M         depth cut in metres, above the 0.1 m near cut and at most 20: farther\n"
+        "                        samples are ignored (foreground; default 4)\n"
+        "  --first N --last M    frame ids to use, 0 .. 10000000 (default: all)\n"
+        "  --max-blocks N        TSDF capacity in 8³-voxel blocks, 16 .. 32768 (default 32768)\n"
         "  --background DIR      foreground by background subtraction: a sequence of the empty scene\n"
         "                        (its first frame); samples within --background-margin of it are dropped\n"
-        "  --background-margin M metres in front of the background still counted as background (default 0.1)\n"
+        "  --background-margin M metres in front of the background still counted as background,\n"
+        "                        0 .. 1 (default 0.1)\n"
         "  --min-component N     drop connected components of fewer triangles (default 500; 0 keeps all)\n"
         "  --fill-holes N        close boundary loops of at most N edges (default 0: none)\n"
+        "                        (both 0 .. 1000000000)\n"
         "  --groundtruth         evaluate against the sequence's synthetic ground truth (docs/reconstruction.md):\n"
         "                        surface error (mm) and per-frame pose error, printed and in --json\n"
         "  --json FILE           write frames, ms_per_frame, blocks, bytes, vertices, triangles\n"
@@ -85,17 +95,17 @@ int run_reconstruct(Args& args) {
     auto sequence_dir = args.value("--sequence");
     auto out_path = args.value("--out");
     auto json_path = args.value("--json");
-    const double voxel = std::atof(args.value("--voxel").value_or("0.004").c_str());
-    const double max_depth = std::atof(args.value("--max-depth").value_or("4").c_str());
-    const int first = args.integer("--first", -1);
-    const int last = args.integer("--last", -1);
-    const int max_blocks = args.integer("--max-blocks", 32768);
+    const double voxel = args.number("--voxel", 0.004, k_voxel_range);
+    const double max_depth = args.number("--max-depth", 4.0, k_max_depth_range);
+    const int first = args.integer("--first", -1, 0, k_max_frame_id);
+    const int last = args.integer("--last", -1, 0, k_max_frame_id);
+    const int max_blocks = args.integer("--max-blocks", 32768, k_min_blocks, int(tsdf::k_max_blocks));
     auto background_dir = args.value("--background");
-    const double background_margin = std::atof(args.value("--background-margin").value_or("0.1").c_str());
+    const double background_margin = args.number("--background-margin", 0.1, NumberRange::closed(0.0, 1.0, "m"));
     const bool groundtruth = args.flag("--groundtruth");
     mesh::MeshCleanupParams cleanup;
-    cleanup.min_component_triangles = uint32_t(std::max(args.integer("--min-component", 500), 0));
-    cleanup.max_hole_edges = uint32_t(std::max(args.integer("--fill-holes", 0), 0));
+    cleanup.min_component_triangles = uint32_t(args.integer("--min-component", 500, 0, k_max_triangles));
+    cleanup.max_hole_edges = uint32_t(args.integer("--fill-holes", 0, 0, k_max_triangles));
     auto gpu = open_gpu(args, "reconstruct");
     if (!args.finish("reconstruct")) return 2;
     if (!sequence_dir || !out_path) {
@@ -169,6 +179,7 @@ int run_reconstruct(Args& args) {
     std::vector<io::TumPose> poses;
     std::vector<glm::dmat4> camera_to_first;
     double total_ms = 0;
+    Progress progress("headon reconstruct: frame", ids.size());
     for (size_t i = 0; i < ids.size(); ++i) {
         auto frame = (*source)->load(ids[i], false);
         if (!frame) {
@@ -187,8 +198,8 @@ int run_reconstruct(Args& args) {
         total_ms += step->wall_ms;
         poses.push_back(io::to_tum_pose(frame->timestamp_s, step->camera_to_world));
         camera_to_first.push_back(step->camera_to_world);
-        std::fprintf(stderr, "headon reconstruct: frame %zu/%zu (%d), %.1f ms, %.0f inliers, %u blocks\n", i + 1,
-                     ids.size(), ids[i], step->wall_ms, step->inliers, tracker.counters().blocks);
+        progress.update(i + 1, "(%d), %.1f ms, %.0f inliers, %u blocks", ids[i], step->wall_ms, step->inliers,
+                        tracker.counters().blocks);
     }
     graph::TransientPool pool(*gpu);
     const auto extract_start = std::chrono::steady_clock::now();

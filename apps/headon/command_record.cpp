@@ -2,13 +2,12 @@
 //  [--reconnect-attempts N]`: a capture source (engine/capture/source.h) → a sequence folder,
 // written atomically. A device that disappears mid-stream ends the recording with a clear message
 // and exit status 1, and the frames recorded until then are kept as a valid sequence.
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/headon/commands.h"
+#include "apps/headon/progress.h"
 #include "engine/capture/recorder.h"
 #include "engine/io/atomic_file.h"
 
@@ -17,16 +16,18 @@ namespace headon::cli {
 int run_record(Args& args) {
     auto spec = args.value("--source");
     auto out = args.value("--out");
-    auto frames_text = args.value("--frames");
-    auto seconds_text = args.value("--seconds");
+    auto frames = args.integer("--frames", 1, 100'000'000);
+    auto seconds = args.number("--seconds", NumberRange::above(0, 86'400, "s"));
     auto json_path = args.value("--json");
     const bool overwrite = args.flag("--overwrite");
-    const int attempts = args.integer("--reconnect-attempts", 3);
+    const int attempts = args.integer("--reconnect-attempts", 3, 0, 1000);
     if (args.flag("--help")) {
         std::puts("usage: headon record --source SPEC --out DIR [--frames N | --seconds S] [--overwrite] [--json FILE]\n"
                   "                     [--reconnect-attempts N]\n"
                   "  SPEC: v4l2:/dev/videoN[?format=yuyv|mjpeg|nv12|z16&width=W&height=H&fps=F], kinect:N, openni:N,\n"
-                  "        file:DIR[?pace=realtime|fast&frames=N&loop=1] (see docs/capture.md)");
+                  "        file:DIR[?pace=realtime|fast&frames=N&loop=1] (see docs/capture.md)\n"
+                  "  --frames N: 1 .. 100000000; --seconds S: above 0, at most 86400 (a day);\n"
+                  "  --reconnect-attempts N: 0 .. 1000 (default 3)");
         return 0;
     }
     if (!args.finish("record") || args.failed()) return 2;
@@ -36,32 +37,12 @@ int run_record(Args& args) {
     }
     capture::RecordOptions options;
     options.overwrite = overwrite;
-    if (frames_text && seconds_text) {
+    if (frames && seconds) {
         std::fprintf(stderr, "headon record: give --frames or --seconds, not both\n");
         return 2;
     }
-    if (frames_text) {
-        char* end = nullptr;
-        const long long n = std::strtoll(frames_text->c_str(), &end, 10);
-        if (!end || *end || n <= 0 || n > 100'000'000) {
-            std::fprintf(stderr, "headon record: --frames %s is not a frame count in [1, 100000000]\n", frames_text->c_str());
-            return 2;
-        }
-        options.frames = uint64_t(n);
-    }
-    if (seconds_text) {
-        char* end = nullptr;
-        const double s = std::strtod(seconds_text->c_str(), &end);
-        if (!end || *end || !std::isfinite(s) || s <= 0 || s > 86'400) {
-            std::fprintf(stderr, "headon record: --seconds %s is not a duration in (0, 86400]\n", seconds_text->c_str());
-            return 2;
-        }
-        options.seconds = s;
-    }
-    if (attempts < 0 || attempts > 1000) {
-        std::fprintf(stderr, "headon record: --reconnect-attempts %d is not in [0, 1000]\n", attempts);
-        return 2;
-    }
+    if (frames) options.frames = uint64_t(*frames);
+    if (seconds) options.seconds = *seconds;
     auto source = capture::open_source(*spec, {.reconnect_attempts = attempts, .reconnect_interval_ms = 500});
     if (!source) {
         std::fprintf(stderr, "headon record: %s\n", source.error().reason.c_str());
@@ -69,12 +50,13 @@ int run_record(Args& args) {
     }
     const capture::SourceInfo& info = (*source)->info();
     std::fprintf(stderr, "headon record: %s — %s\n", info.sensor.c_str(), info.notes.c_str());
-    options.progress = [](uint64_t n, const capture::FrameQueueStats& s) {
-        if (n % 30 == 0)
-            std::fprintf(stderr, "headon record: %llu frames (dropped %llu, unpaired %llu)\n", (unsigned long long)n,
-                         (unsigned long long)s.dropped, (unsigned long long)s.unpaired);
+    Progress progress("headon record: frame", size_t(options.frames.value_or(0)));  // 0: not known (--seconds, or to the end)
+    options.progress = [&](uint64_t n, const capture::FrameQueueStats& s) {
+        progress.update(size_t(n), "(dropped %llu, unpaired %llu)", (unsigned long long)s.dropped,
+                        (unsigned long long)s.unpaired);
     };
     auto result = capture::record_sequence(**source, *out, options);
+    progress.end_line();
     if (!result) {
         std::fprintf(stderr, "headon record: %s\n", result.error().reason.c_str());
         return 1;

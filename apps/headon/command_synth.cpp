@@ -1,8 +1,7 @@
 // `headon synth --actor SEED --scenario NAME --out DIR [--frames N] [--fps F] [--sensor xtion|kinect]
 //  [--meshes all] [--overwrite] [--contact-sheet FILE.png] [--face-model FILE.glb | --ict TARBALL]
 //  [--json FILE]`: renders a synthetic actor into a sequence folder with ground truth
-// (compute/synth/studio.h, docs/synthetic.md). Progress on stderr, at most once a second.
-#include <cerrno>
+// (compute/synth/studio.h, docs/synthetic.md). Progress on stderr (apps/headon/progress.h).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +15,7 @@
 #include "apps/headon/commands.h"
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/progress.h"
 #include "compute/synth/studio.h"
 #include "engine/io/atomic_file.h"
 
@@ -31,30 +31,13 @@ void print_help() {
         "  --scenario NAME       body-calibration (10 s swivel -90..+90 deg), eye-calibration (20 s gaze grid,\n"
         "                        blinks), performance (talking, head motion), background (the empty scene)\n"
         "  --out DIR             the sequence folder (written atomically; --overwrite replaces a sequence)\n"
-        "  --frames N            number of frames (default: the scenario's duration at --fps)\n"
-        "  --fps F               frame rate (default 30)\n"
+        "  --frames N            number of frames, 1 .. 100000 (default: the scenario's duration at --fps)\n"
+        "  --fps F               frame rate, above 0 and at most 240 (default 30)\n"
         "  --sensor xtion|kinect intrinsics and noise model (default xtion: 640x480, fx = fy = 570.3)\n"
         "  --meshes all          a ground-truth PLY for every frame (default: frame 0 only)\n"
         "  --contact-sheet FILE  also write a PNG contact sheet of the sequence\n"
         "  --face-model FILE     the converted face model (else --ict TARBALL is converted first, ~20 s)\n"
         "  --json FILE           timings and counts as JSON");
-}
-
-std::optional<uint64_t> parse_u64(const std::string& text) {
-    if (text.empty() || text[0] == '-' || text[0] == '+') return std::nullopt;
-    errno = 0;
-    char* end = nullptr;
-    const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-    if (errno || end == text.c_str() || *end) return std::nullopt;
-    return uint64_t(v);
-}
-
-std::optional<double> parse_double(const std::string& text) {
-    errno = 0;
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (errno || end == text.c_str() || *end || !std::isfinite(v)) return std::nullopt;
-    return v;
 }
 
 }  // namespace
@@ -64,11 +47,11 @@ int run_synth(Args& args) {
         print_help();
         return 0;
     }
-    auto actor = args.value("--actor");
+    auto seed = args.unsigned_integer("--actor", 0, UINT64_MAX);
     auto scenario = args.value("--scenario");
     auto out = args.value("--out");
-    auto frames = args.value("--frames");
-    auto fps = args.value("--fps");
+    auto frames = args.integer("--frames", 1, synth::k_max_frames);
+    auto fps = args.number("--fps", NumberRange::above(0, synth::k_max_fps, "frames/s"));
     const std::string sensor_name = args.value("--sensor").value_or("xtion");
     auto meshes = args.value("--meshes");
     const bool overwrite = args.flag("--overwrite");
@@ -80,31 +63,20 @@ int run_synth(Args& args) {
         std::fprintf(stderr, "headon synth: %s\n", message.c_str());
         return 2;
     };
-    if (!actor || !scenario || !out) {
+    if (args.failed()) return 2;  // a refused number, reported by Args
+    if (!seed || !scenario || !out) {
         print_help();
         return fail("--actor, --scenario and --out are required");
     }
     synth::StudioOptions options;
-    auto seed = parse_u64(*actor);
-    if (!seed) return fail("--actor '" + *actor + "' is not an integer in 0 .. 18446744073709551615");
     options.seed = *seed;
     auto parsed_scenario = synth::parse_scenario(*scenario);
     if (!parsed_scenario)
         return fail("unknown --scenario '" + *scenario + "' (body-calibration, eye-calibration, performance, background)");
     options.scenario = *parsed_scenario;
     options.out = *out;
-    if (frames) {
-        auto n = parse_u64(*frames);
-        if (!n || *n < 1 || *n > synth::k_max_frames)
-            return fail("--frames '" + *frames + "' is not an integer in 1 .. " + std::to_string(synth::k_max_frames));
-        options.frames = uint32_t(*n);
-    }
-    if (fps) {
-        auto f = parse_double(*fps);
-        if (!f || *f <= 0 || *f > synth::k_max_fps)
-            return fail("--fps '" + *fps + "' is not a number in (0, " + std::to_string(int(synth::k_max_fps)) + "]");
-        options.fps = *f;
-    }
+    if (frames) options.frames = uint32_t(*frames);
+    if (fps) options.fps = *fps;
     auto sensor = synth::sensor_preset(sensor_name);
     if (!sensor) return fail("unknown --sensor '" + sensor_name + "' (xtion, kinect)");
     options.sensor = *sensor;
@@ -122,21 +94,19 @@ int run_synth(Args& args) {
         return 1;
     }
     const uint32_t total = synth::frame_count(options);
-    auto last = std::chrono::steady_clock::now() - std::chrono::seconds(2);
     const auto begin = std::chrono::steady_clock::now();
+    Progress progress("headon synth: frame", total);
     options.progress = [&](uint32_t done, uint32_t count) {
-        const auto now = std::chrono::steady_clock::now();
-        if (done < count && now - last < std::chrono::seconds(1)) return;
-        last = now;
-        const double s = std::chrono::duration<double>(now - begin).count();
-        std::fprintf(stderr, "\rheadon synth: frame %u/%u (%.1f s, %.2f s/frame)%s", done, count, s, s / done,
-                     done == count ? "\n" : "");
+        progress.set_total(count);
+        const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        progress.update(done, "(%.1f s, %.2f s/frame)", s, s / done);
     };
     std::fprintf(stderr, "headon synth: actor %llu, %s, %u frames at %g fps, %s -> %s\n", (unsigned long long)options.seed,
                  synth::scenario_name(options.scenario), total, options.fps, options.sensor.name.c_str(), out->c_str());
     auto report = synth::write_synthetic_sequence(*gpu, *model, options);
     if (!report) {
-        std::fprintf(stderr, "\nheadon synth: %s\n", report.error().reason.c_str());
+        progress.end_line();
+        std::fprintf(stderr, "headon synth: %s\n", report.error().reason.c_str());
         return 1;
     }
     std::printf("wrote %s: %u frames in %.1f s (set-up %.1f s; per frame: render %.1f ms of which GPU passes %.1f ms, "

@@ -1,18 +1,47 @@
 #pragma once
 // Subcommands of the `headon` tool and the small argument parser they share.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace headon::cli {
 
-// "--name value" and "--flag" options; every option must be consumed or it is reported.
+// The values a number option accepts: min .. max, both included unless min_excluded ("a depth cut
+// above the 0.1 m near cut"). The unit is printed with the range when a value is refused.
+struct NumberRange {
+    double min, max;
+    bool min_excluded = false;
+    const char* unit = "";
+    static NumberRange closed(double min, double max, const char* unit = "") { return {min, max, false, unit}; }
+    static NumberRange above(double min, double max, const char* unit = "") { return {min, max, true, unit}; }
+};
+
+enum class NumberCheck { ok, not_a_number, out_of_range };
+
+// The one parser behind every numeric option: the whole text must be a finite number (or, for the
+// integer forms, a decimal integer) inside the range; no leading spaces or '+'. out_of_range is a
+// well-formed number outside it, overflow and a minus sign on an unsigned value included.
+NumberCheck parse_number(const std::string& text, const NumberRange& range, double& value);
+NumberCheck parse_integer(const std::string& text, int64_t min, int64_t max, int64_t& value);
+NumberCheck parse_unsigned(const std::string& text, uint64_t min, uint64_t max, uint64_t& value);
+
+// "--name value" and "--flag" options; every option must be consumed or it is reported. A number
+// option that is not a number or outside its range is reported at once, naming the option, the
+// text and the range; failed() is then true, open_gpu() opens nothing and finish() returns false,
+// so the command exits with status 2 before any work.
 class Args {
 public:
-    Args(int argc, char** argv);
+    // `command` names the subcommand in messages ("reconstruct", "bench").
+    Args(int argc, char** argv, std::string command = "");
     std::optional<std::string> value(const std::string& name);
     bool flag(const std::string& name);
-    int integer(const std::string& name, int fallback);
+    // Absent (or refused): nullopt, or the fallback.
+    std::optional<double> number(const std::string& name, const NumberRange& range);
+    double number(const std::string& name, double fallback, const NumberRange& range);
+    std::optional<int64_t> integer(const std::string& name, int64_t min, int64_t max);
+    int integer(const std::string& name, int fallback, int min, int max);
+    std::optional<uint64_t> unsigned_integer(const std::string& name, uint64_t min, uint64_t max);
     // The first unconsumed argument that is not an option (call after every value()).
     std::optional<std::string> positional();
     // Prints unknown options and returns false if any are left.
@@ -20,6 +49,9 @@ public:
     bool failed() const { return m_failed; }
 
 private:
+    void refuse(const std::string& name, const std::string& text, NumberCheck why, const std::string& expected);
+
+    std::string m_command;
     std::vector<std::string> m_items;
     std::vector<bool> m_used;
     bool m_failed = false;

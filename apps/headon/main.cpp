@@ -14,7 +14,8 @@ void print_usage() {
         "  devices                      list Vulkan devices and what they offer\n"
         "  conformance [--json FILE]    check every GPU kernel against its CPU reference\n"
         "  odometry --sequence DIR      RGB-D odometry against ground truth (see `headon odometry --help`)\n"
-        "  bench [--json FILE]          per-pass GPU times and peer libraries on the same input\n"
+        "  bench [--tsdf|--synth|--capture]   per-pass GPU times and peer libraries on the same input\n"
+        "                               (see `headon bench --help`)\n"
         "  convert --from KIND SRC --out DIR   dataset → sequence folder (see `headon convert --help`)\n"
         "  model convert --ict PATH --out FILE.glb   convert the ICT Face Model (see `headon model --help`)\n"
         "  reconstruct --sequence DIR --out MESH   TSDF fusion + marching cubes (see `headon reconstruct --help`)\n"
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
         return argc < 2 ? 2 : 0;
     }
     std::string command = argv[1];
-    headon::cli::Args args(argc - 2, argv + 2);
+    headon::cli::Args args(argc - 2, argv + 2, command);
     if (command == "devices") return headon::cli::run_devices(args);
     if (command == "conformance") return headon::cli::run_conformance(args);
     if (command == "odometry") return headon::cli::run_odometry(args);

@@ -60,7 +60,7 @@ headon_e2e(record_openni_missing EXPECT_FAIL
   COMMAND ${HEADON_TOOL} record --source openni:0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "openni:0: no OpenNI2 device 0")
 headon_e2e(record_absurd_frames EXPECT_FAIL
   COMMAND ${HEADON_TOOL} record --source file:${SEVEN_SCENES} --out ${CAPTURE_OUT}/none --frames 0
-  EXPECT_OUTPUT "--frames 0 is not a frame count")
+  EXPECT_OUTPUT "--frames '0' is out of range; expected an integer in 1 .. 100000000")
 headon_e2e(record_absurd_fps EXPECT_FAIL
   COMMAND ${HEADON_TOOL} record --source v4l2:/dev/video0?fps=100000 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "fps=100000")
 headon_e2e(record_unknown_kind EXPECT_FAIL

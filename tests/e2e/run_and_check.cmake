@@ -1,12 +1,17 @@
 # Runs a command and checks its outcome (cmake -P, so e2e tests need nothing but CMake):
 #   -DCOMMAND="a;b;c"        the command line
 #   -DEXPECT_FAIL=ON         it must exit non-zero ...
+#   -DEXPECT_EXIT=N          ... or with exactly status N (a crash by a signal is no status)
 #   -DEXPECT_OUTPUT=REGEX    ... (or zero) and print something matching REGEX
 #   -DJSON=FILE -DCHECKS="key<=value;key>=value"   numbers in the JSON it wrote
 cmake_minimum_required(VERSION 3.25)
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
-if(EXPECT_FAIL)
+if(DEFINED EXPECT_EXIT)
+  if(NOT "${rc}" STREQUAL "${EXPECT_EXIT}")
+    message(FATAL_ERROR "expected exit status ${EXPECT_EXIT}, got ${rc}")
+  endif()
+elseif(EXPECT_FAIL)
   if(rc EQUAL 0)
     message(FATAL_ERROR "expected a non-zero exit, got 0")
   endif()

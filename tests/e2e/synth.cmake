@@ -24,19 +24,19 @@ headon_e2e(synth_unknown_scenario EXPECT_FAIL
   EXPECT_OUTPUT "unknown --scenario 'dance'")
 headon_e2e(synth_negative_seed EXPECT_FAIL
   COMMAND ${HEADON_TOOL} synth --actor -5 --scenario performance --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "--actor '-5' is not an integer")
+  EXPECT_OUTPUT "--actor '-5' is out of range; expected an integer in 0 .. 18446744073709551615")
 headon_e2e(synth_huge_seed EXPECT_FAIL
   COMMAND ${HEADON_TOOL} synth --actor 99999999999999999999999 --scenario performance --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "--actor '99999999999999999999999' is not an integer")
+  EXPECT_OUTPUT "--actor '99999999999999999999999' is out of range")
 headon_e2e(synth_zero_frames EXPECT_FAIL
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --frames 0 --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "--frames '0' is not an integer in 1 .. 100000")
+  EXPECT_OUTPUT "--frames '0' is out of range; expected an integer in 1 .. 100000")
 headon_e2e(synth_absurd_frames EXPECT_FAIL
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --frames 1000000000 --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "--frames '1000000000' is not an integer")
+  EXPECT_OUTPUT "--frames '1000000000' is out of range")
 headon_e2e(synth_bad_fps EXPECT_FAIL
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --fps -3 --out ${SYNTH_OUT}/never
-  EXPECT_OUTPUT "--fps '-3' is not a number")
+  EXPECT_OUTPUT "--fps '-3' is out of range; expected a number in .0, 240. frames/s")
 headon_e2e(synth_unknown_sensor EXPECT_FAIL
   COMMAND ${HEADON_TOOL} synth --actor 1 --scenario performance --sensor webcam --out ${SYNTH_OUT}/never
   EXPECT_OUTPUT "unknown --sensor 'webcam'")
