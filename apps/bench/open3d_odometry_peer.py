@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Peer benchmark: Open3D's tensor RGB-D odometry on a 7-Scenes sequence (a benchmark, not a test).
 
-What it measures, so HeadOn's ICP can be put next to it (design §6):
+What it measures, so HeadOn's ICP can be put next to it (the same frames, as a
+ratio: docs/performance.md):
   * frame-to-frame odometry: source = frame k, target = frame k-1, identity initial guess, using
     o3d.t.pipelines.odometry.rgbd_odometry_multi_scale on the CPU with Open3D's default convergence
     criteria and loss parameters; depth_scale 1000 (7-Scenes depth is millimetres) and depth_max 4.0 m

@@ -7,7 +7,8 @@ call, images decoded beforehand), extracts the triangle mesh (timed), checks the
 and writes the timings, counts and bounding box as JSON.
 
 Needs Debian's python3-open3d (0.16) under /usr/bin/python3: the PyPI wheel 0.20's legacy
-ScalableTSDFVolume returns an empty mesh on this machine (design §6). Exits 2 when Open3D is missing.
+ScalableTSDFVolume returns an empty mesh on this machine (docs/performance.md,
+"Peers"). Exits 2 when Open3D is missing.
 """
 import argparse
 import json

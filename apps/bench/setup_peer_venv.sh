@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Creates the Python environment the peer benchmarks run in (Open3D 0.20 from PyPI, CPU build).
 # Why a venv and not Debian's python3-open3d: Debian's 0.16 lacks the tensor odometry on the CPU
-# (its bilateral filter is not built), which the 0.20 wheel has (design §6).
+# (its bilateral filter is not built), which the 0.20 wheel has (docs/performance.md, "Peers").
 # Idempotent: a second run only checks the versions and returns.
 #   HEADON_PEER_VENV  where the venv lives (default: <repo>/.venv-bench, gitignored)
 #   PYTHON            interpreter that creates it (default: python3; open3d-cpu 0.20 needs 3.8–3.12)

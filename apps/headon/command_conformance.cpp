@@ -28,6 +28,15 @@
 namespace headon::cli {
 
 int run_conformance(Args& args) {
+    if (args.flag("--help")) {
+        std::puts("usage: headon conformance [--json FILE] [--data DIR] [--face-model FILE | --ict TARBALL]\n"
+                  "  every GPU kernel against its CPU reference: a table, exit status 1 if any check fails\n"
+                  "  --data DIR         7-Scenes frames for the real-data checks (default ../shared/data/rgbd/7scenes_redkitchen)\n"
+                  "  --face-model FILE  the converted face model (else --ict TARBALL is converted first, ~20 s)\n"
+                  "  --json FILE        every check's errors, tolerance and result\n"
+                  "  --device D --validation");
+        return 0;
+    }
     auto json_path = args.value("--json");
     std::filesystem::path data =
         args.value("--data").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");

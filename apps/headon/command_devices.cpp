@@ -7,6 +7,12 @@
 namespace headon::cli {
 
 int run_devices(Args& args) {
+    if (args.flag("--help")) {
+        std::puts("usage: headon devices\n"
+                  "  cameras and sensors found, then every Vulkan device: type, API version, memory, subgroup size,\n"
+                  "  whether HeadOn can use it (and why not), and which one a GPU command picks without --device");
+        return 0;
+    }
     if (!args.finish("devices")) return 2;
     print_capture_devices();  // cameras and sensors first (devices_capture.cpp)
     auto devices = gpu::list_devices();

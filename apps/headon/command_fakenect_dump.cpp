@@ -10,6 +10,12 @@
 namespace headon::cli {
 
 int run_fakenect_dump(Args& args) {
+    if (args.flag("--help")) {
+        std::puts("usage: headon fakenect-dump --from DIR --out DUMP [--frames N]\n"
+                  "  Kinect v1 frames (a sequence folder or the 7-Scenes layout) -> a fakenect recording\n"
+                  "  --frames N   the first N frames, 0 .. 100000000 (default 0: all)");
+        return 0;
+    }
     auto from = args.value("--from");
     auto out = args.value("--out");
     const int frames = args.integer("--frames", 0, 0, 100'000'000);  // 0: all

@@ -29,6 +29,15 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int run_play(Args& args) {
+    if (args.flag("--help")) {
+        std::puts("usage: headon play DIR [--realtime] [--show] [--compare REF] [--json FILE]\n"
+                  "  statistics of a recorded sequence: frame rate, timestamp jitter, drops (docs/capture.md)\n"
+                  "  --realtime      play at the recorded rate (default: as fast as it reads)\n"
+                  "  --show          draw it in a window (needs a display; q or Esc stops early)\n"
+                  "  --compare REF   check every frame's depth, colour and timestamp against recording REF, bit for bit\n"
+                  "  --json FILE     the statistics as JSON");
+        return 0;
+    }
     const bool realtime = args.flag("--realtime");
     const bool show = args.flag("--show");
     auto compare = args.value("--compare");

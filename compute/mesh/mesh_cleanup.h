@@ -1,5 +1,5 @@
 #pragma once
-// Cleanup of an extracted surface through OpenMesh (design §5: meshes through OpenMesh) before
+// Cleanup of an extracted surface through OpenMesh (the one mesh-processing library here, as for mesh files) before
 // export: drop small connected components (sensor noise fused into floating specks), optionally
 // close small holes, and compute area-weighted vertex normals.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The latest-frame queue between a capture thread and the frame loop (design §3).
+// The latest-frame queue between a capture thread and the frame loop (docs/capture.md).
 //
 // Capture threads push colour and depth frames as they arrive; the queue pairs them by timestamp
 // (nearest partner within `max_pair_gap_us`) and keeps at most `capacity` complete frames for the

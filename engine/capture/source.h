@@ -1,5 +1,5 @@
 #pragma once
-// Live and recorded capture sources behind one interface (design §3 `engine/capture/`).
+// Live and recorded capture sources behind one interface (docs/capture.md, "Sources").
 //
 // A source is named by a string (parse_source_spec):
 //   v4l2:/dev/video0[?format=yuyv|mjpeg|nv12|z16&width=W&height=H&fps=F]  a UVC/V4L2 camera

@@ -1,6 +1,7 @@
 #pragma once
 // Checks for Vulkan calls. Set-up code turns a failed VkResult into an Error (result.h); calls inside
-// the frame loop that "cannot fail" abort with a message naming the call (design §7.5).
+// the frame loop that "cannot fail" abort with a message naming the call: no exceptions and
+// no error paths inside the frame loop.
 #include <cstdio>
 #include <cstdlib>
 #include <string>

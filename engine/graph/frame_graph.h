@@ -1,5 +1,5 @@
 #pragma once
-// The frame graph (design §4). A frame is described as passes that declare every resource access
+// The frame graph (docs/architecture.md). A frame is described as passes that declare every resource access
 // in a setup function and record commands in an execute function. compile() validates the
 // declarations (stale handles, undeclared accesses, reads of never-written transients), culls passes
 // nothing consumes, keeps declaration order (always a valid topological order, because a handle can

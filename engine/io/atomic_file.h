@@ -1,6 +1,6 @@
 #pragma once
 // Writes a whole file so that readers see either the old content or the new, never half of it:
-// PATH.tmp is written and closed, then renamed over PATH (design §7.6).
+// PATH.tmp is written and closed, then renamed over PATH (docs/formats.md, "Atomic writes").
 #include <filesystem>
 #include <string_view>
 

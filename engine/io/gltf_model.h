@@ -1,5 +1,5 @@
 #pragma once
-// glTF 2.0 binary (.glb) files through tinygltf (design §5), with the checks tinygltf leaves to
+// glTF 2.0 binary (.glb) files through tinygltf (Debian's libtinygltf-dev), with the checks tinygltf leaves to
 // its caller. tinygltf reports errors as strings and never throws from these entry points; here
 // every failure is an Error that names the file (and the accessor, for data access).
 //

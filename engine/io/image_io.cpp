@@ -78,7 +78,7 @@ Result<Image<uint16_t>> read_depth_png(const std::filesystem::path& path) {
     auto bytes = read_bytes(path, "depth PNG");
     if (!bytes) return bytes.error();
     // Checked before decoding because imdecode would happily accept a 16-bit TIFF, and the contract
-    // (and the file formats of design §5) say PNG.
+    // (and docs/formats.md) say PNG.
     static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     if (bytes->size() < sizeof(signature) || std::memcmp(bytes->data(), signature, sizeof(signature)) != 0)
         return make_error("depth PNG " + quoted(path) + ": not a PNG file (bad signature)");

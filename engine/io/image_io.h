@@ -1,7 +1,7 @@
 #pragma once
 // Reading depth and colour images from files (OpenCV decodes; these wrappers own the checks).
 // Contract: nothing here throws. Every failure is an Error whose reason names the file, so a user
-// handed "corrupt PNG" knows which of thousands of frames it was (design §7.6).
+// handed "corrupt PNG" knows which of thousands of frames it was.
 #include <cstdint>
 #include <filesystem>
 

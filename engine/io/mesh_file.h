@@ -1,6 +1,6 @@
 #pragma once
-// Triangle meshes on disk: PLY through OpenMesh's reader and writer (design §5: meshes through
-// OpenMesh), and glTF 2.0 binary through tinygltf for viewers.
+// Triangle meshes on disk: PLY through OpenMesh's reader and writer (the one mesh library
+// here), and glTF 2.0 binary through tinygltf for viewers.
 //
 // OpenMesh's IO normally fills a halfedge mesh, which refuses non-manifold triangles (its importer
 // then silently copies vertices), so a file would not round-trip index for index. Here OpenMesh's

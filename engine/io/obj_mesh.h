@@ -1,5 +1,5 @@
 #pragma once
-// Wavefront OBJ polygon meshes read through OpenMesh (design §5: meshes through OpenMesh).
+// Wavefront OBJ polygon meshes read through OpenMesh, the one mesh library here.
 //
 // The result keeps the file's order exactly: vertex i is the file's i-th `v` line and polygon p
 // its p-th `f` line, with the corners in the order the line lists them, so that index-based data

@@ -1,5 +1,5 @@
 #pragma once
-// The HeadOn sequence format (design §5; specified in docs/formats.md, "Sequence folders"):
+// The HeadOn sequence format (specified in docs/formats.md, "Sequence folders"):
 //   DIR/sequence.json                  version, sensor, streams with intrinsics and distortion,
 //                                      depth→colour extrinsics, frame list (timestamps in µs, file names)
 //   DIR/color/NNNNNN.{png,jpg}         8-bit RGB

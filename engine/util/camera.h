@@ -1,8 +1,9 @@
 #pragma once
-// Pinhole intrinsics in the engine's convention (design §5): OpenCV camera axes (x right, y down,
-// z forward, metres) and pixel centres at +0.5, so pixel (i, j) back-projects through
-// ((i + 0.5 - cx) / fx, (j + 0.5 - cy) / fy, 1). With that convention halving the resolution halves
-// every intrinsic exactly, which keeps pyramid levels consistent without half-pixel fudges.
+// Pinhole intrinsics in the engine's convention (docs/architecture.md, "Conventions that bite"):
+// OpenCV camera axes (x right, y down, z forward, metres) and pixel centres at +0.5, so pixel (i, j)
+// back-projects through ((i + 0.5 - cx) / fx, (j + 0.5 - cy) / fy, 1). With that convention halving
+// the resolution halves every intrinsic exactly, which keeps pyramid levels consistent without
+// half-pixel fudges.
 namespace headon {
 
 struct Intrinsics {

@@ -1,6 +1,7 @@
 #pragma once
-// Result type for fallible set-up (design §7.5): a value, or a reason (and the VkResult when Vulkan
-// said no). C++20 has no std::expected, so this is the small subset the engine uses.
+// Result type for fallible set-up (per-frame calls that "cannot fail" abort instead, vk_check.h):
+// a value, or a reason (and the VkResult when Vulkan said no). C++20 has no std::expected, so this
+// is the small subset the engine uses.
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>

@@ -8,7 +8,7 @@
 // as unpackSnorm2x16 reads them), stored plane-major so that neighbouring invocations read
 // neighbouring 16-byte chunks:  deltas[(group · 3 + axis) · vertex_count + vertex].
 // The kernel is unrolled over a fixed number of groups (no loop, no branch before the loads: on
-// lavapipe the coefficient loads then stay scalar, design §6); models with fewer targets are
+// lavapipe the coefficient loads then stay scalar, docs/performance.md); models with fewer targets are
 // padded with zero deltas and zero coefficients.
 #define HEADON_FACE_TARGETS_PER_GROUP 8
 #define HEADON_FACE_GROUPS 20

@@ -5,7 +5,7 @@
 // ≤ 1e-7 for a gradient component, inside their conformance tolerances (1e-5).
 //
 // Why: the hybrid ICP's bilinear sample then gathers two records (rows y0, y0 + 1) instead of four
-// intensities and four gradients, and lavapipe pays per gathered load (design §6).
+// intensities and four gradients, and lavapipe pays per gathered load (docs/performance.md).
 #ifndef HEADON_PHOTOMETRIC_RECORD_H
 #define HEADON_PHOTOMETRIC_RECORD_H
 #include "common/shared_types.h"

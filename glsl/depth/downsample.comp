@@ -2,7 +2,7 @@
 // Depth-aware 2×2 downsampling: averages only samples close to the block's anchor so edges do not
 // blur into flying pixels. CPU reference: depth::reference::downsample.
 //
-// Fast on lavapipe (design §6): each invocation makes 4 neighbouring output pixels from two
+// Fast on lavapipe (docs/performance.md): each invocation makes 4 neighbouring output pixels from two
 // 16-byte chunks of each of its two input rows (5 accesses instead of 20): 0.53 → 0.31 ms from
 // 640×480. Needs the output width % 4 == 0 (checked on the host).
 #include "common/depth_interface.h"

@@ -3,7 +3,7 @@
 // converting on the fly saves a full-resolution round trip through memory.
 // CPU reference: compute/depth/depth_reference.cpp (convert + bilateral).
 //
-// Fast on lavapipe (design §6): a tap is dominated by its load, not its exp, so each invocation
+// Fast on lavapipe (docs/performance.md): a tap is dominated by its load, not its exp, so each invocation
 // filters 8 neighbouring pixels of a row and reads each input row as three 16-byte chunks (24
 // pixels) instead of one load per tap — 15 vector loads for 8 outputs instead of 200 scalar
 // ones. The radius is a specialisation constant so every loop unrolls and the window stays in

@@ -5,7 +5,7 @@
 // column's record has no right neighbour and repeats its pixel; ICP never reads that half.
 // CPU reference: intensity_gradient.
 //
-// Fast on lavapipe (design §6, as depth/filter.comp): each invocation does 8 neighbouring pixels
+// Fast on lavapipe (docs/performance.md, as depth/filter.comp): each invocation does 8 neighbouring pixels
 // of a row and reads each of its three input rows as four 16-byte chunks (12 loads for 8 pixels
 // instead of 64), with no branch. Needs width % 8 == 0 (checked on the host).
 #include "common/depth_interface.h"

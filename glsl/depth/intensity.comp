@@ -1,7 +1,7 @@
 #version 460
 // RGBA8 colour → intensity in [0, 1] (Rec. 601 luma). CPU reference: depth::reference::intensity.
 //
-// Fast on lavapipe (design §6): each invocation converts 8 neighbouring pixels, read and written
+// Fast on lavapipe (docs/performance.md): each invocation converts 8 neighbouring pixels, read and written
 // as 16-byte chunks (4 accesses instead of 16): 1.05 → 0.41 ms at 640×480. Needs width % 8 == 0
 // (checked on the host).
 #include "common/depth_interface.h"

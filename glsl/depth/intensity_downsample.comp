@@ -1,7 +1,7 @@
 #version 460
 // 2×2 box downsampling of intensity. CPU reference: depth::reference::downsample_intensity.
 //
-// Fast on lavapipe (design §6): each invocation makes 4 neighbouring output pixels from two
+// Fast on lavapipe (docs/performance.md): each invocation makes 4 neighbouring output pixels from two
 // 16-byte chunks of each of its two input rows (5 accesses instead of 20): 0.49 → 0.28 ms from
 // 640×480. Needs the output width % 4 == 0 (checked on the host).
 #include "common/depth_interface.h"

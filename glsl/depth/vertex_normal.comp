@@ -4,7 +4,7 @@
 // (common/camera.glsl), so one vec4 per pixel carries what a vertex map and a normal map did.
 // CPU reference: vertex_map, normal_map.
 //
-// Fast on lavapipe (design §6, as depth/filter.comp): each invocation does 8 neighbouring pixels
+// Fast on lavapipe (docs/performance.md, as depth/filter.comp): each invocation does 8 neighbouring pixels
 // of a row and reads its rows as 16-byte chunks — 8 loads for 8 pixels instead of 40 — with no
 // branch: 2.7 → 1.5 ms at 640×480 (one vertex and one normal vec4 per pixel before: 2.9 ms).
 // Needs width % 8 == 0 (checked on the host).

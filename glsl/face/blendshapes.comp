@@ -2,7 +2,7 @@
 // v = neutral + Σ_t coefficient_t · scale_t · snorm16_t for every render vertex.
 // CPU reference: face::reference::evaluate (compute/face/blendshape_reference.h).
 //
-// Fast on lavapipe (design §6): one vertex per invocation, each group of 8 targets read as three
+// Fast on lavapipe (docs/performance.md): one vertex per invocation, each group of 8 targets read as three
 // uvec4 (one per axis) — 60 per-lane loads per vertex for 160 targets — and the coefficients and
 // scales read at addresses that are the same for every lane in straight-line code (no loop, no
 // early return), so that they stay scalar loads. Layout: glsl/common/face_interface.h.

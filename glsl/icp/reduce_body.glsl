@@ -2,7 +2,7 @@
 // one row per subgroup. Included by reduce_point_to_plane.comp (HYBRID 0) and reduce_hybrid.comp
 // (HYBRID 1). CPU reference: compute/icp/icp_reference.cpp (accumulate).
 //
-// Fast on lavapipe (design §6); times are the 4 finest-level iterations at 640×480, same-run
+// Fast on lavapipe (docs/performance.md); times are the 4 finest-level iterations at 640×480, same-run
 // comparisons on the 2-core CI machine:
 // - each invocation accumulates a run of pixels in named vec4 registers: no local arrays, no
 //   shared memory, no barriers; solve.comp sums the rows;

@@ -27,7 +27,7 @@ layout(location = 4) out vec2 out_barycentric;  // RG32F
 
 #ifdef HEADON_RASTER_TEXTURED
 // Σ_b c_b Y_b(n): the real SH basis up to band 2 (raster_interface.h, ShLighting), unrolled into
-// named terms (no local arrays: design §6).
+// named terms (no local arrays: on lavapipe they become memory, docs/performance.md).
 vec3 sh_irradiance(vec3 n) {
     const vec4 c0 = lighting.coefficients[0], c1 = lighting.coefficients[1], c2 = lighting.coefficients[2];
     const vec4 c3 = lighting.coefficients[3], c4 = lighting.coefficients[4], c5 = lighting.coefficients[5];
