@@ -1,5 +1,5 @@
 #pragma once
-// The frame graph (design §4). A frame is described as passes that declare every resource access
+// The frame graph (docs/architecture.md). A frame is described as passes that declare every resource access
 // in a setup function and record commands in an execute function. compile() validates the
 // declarations (stale handles, undeclared accesses, reads of never-written transients, dispatch and
 // draw bindings against the shaders' SPIR-V: count, kind, read-only versus written), culls passes
