@@ -22,6 +22,7 @@ void print_usage() {
         "  record --source SPEC --out DIR [--frames N | --seconds S]   camera/sensor/file → sequence folder\n"
         "  play DIR [--realtime] [--compare REF]   play a sequence, print rate, jitter, drops\n"
         "  fakenect-dump --from DIR --out DUMP   Kinect frames → a fakenect recording (tests)\n"
+        "  landmarks --image FILE [--truth PTS] | --faces DIR | --sequence DIR   68 face landmarks, NME\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
     if (command == "record") return headon::cli::run_record(args);
     if (command == "play") return headon::cli::run_play(args);
     if (command == "fakenect-dump") return headon::cli::run_fakenect_dump(args);
+    if (command == "landmarks") return headon::cli::run_landmarks(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;

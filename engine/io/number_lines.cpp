@@ -11,6 +11,23 @@
 
 namespace headon::io {
 
+std::optional<std::vector<double>> parse_number_line(std::string_view text, std::string* bad_token) {
+    std::istringstream tokens{std::string(text)};
+    std::vector<double> numbers;
+    std::string token;
+    while (tokens >> token) {
+        double value = 0;
+        const char* end = token.data() + token.size();
+        const auto [ptr, err] = std::from_chars(token.data(), end, value);
+        if (err != std::errc() || ptr != end || !std::isfinite(value)) {
+            if (bad_token) *bad_token = token;
+            return std::nullopt;
+        }
+        numbers.push_back(value);
+    }
+    return numbers;
+}
+
 Result<std::vector<NumberLine>> read_number_lines(const std::filesystem::path& path, const char* what) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
@@ -24,17 +41,12 @@ Result<std::vector<NumberLine>> read_number_lines(const std::filesystem::path& p
         if (first == std::string::npos || text[first] == '#') continue;
         NumberLine line;
         line.line = number;
-        std::istringstream tokens(text);
         std::string token;
-        while (tokens >> token) {
-            double value = 0;
-            const char* end = token.data() + token.size();
-            const auto [ptr, err] = std::from_chars(token.data(), end, value);
-            if (err != std::errc() || ptr != end || !std::isfinite(value))
-                return make_error(std::string(what) + " " + quoted(path) + ", line " + std::to_string(number) + ": '" +
-                                  token + "' is not a finite number");
-            line.numbers.push_back(value);
-        }
+        auto numbers = parse_number_line(text, &token);
+        if (!numbers)
+            return make_error(std::string(what) + " " + quoted(path) + ", line " + std::to_string(number) + ": '" +
+                              token + "' is not a finite number");
+        line.numbers = std::move(*numbers);
         lines.push_back(std::move(line));
     }
     if (in.bad()) return make_error(std::string(what) + " " + quoted(path) + ": read error");
