@@ -4,6 +4,6 @@ add_library(headon_compute STATIC ${HEADON_COMPUTE_SOURCES})
 target_link_libraries(headon_compute PUBLIC headon_engine headon_shaders)
 target_link_libraries(headon_compute PRIVATE OpenMeshCore)  # compute/mesh cleanup
 # Only compute/landmarks/dlib_landmarks.cpp includes dlib (its headers compile slowly).
-target_link_libraries(headon_compute PRIVATE PkgConfig::DLIB)
+target_link_libraries(headon_compute PRIVATE headon_dlib)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/landmarks/dlib_landmarks.cpp PROPERTIES
     COMPILE_DEFINITIONS HEADON_DLIB_SHAPE_PREDICTOR="${HEADON_DLIB_SHAPE_PREDICTOR}")

@@ -14,7 +14,11 @@ pkg_check_modules(LIBFREENECT REQUIRED IMPORTED_TARGET libfreenect)  # Kinect v1
 pkg_check_modules(LIBUSB REQUIRED IMPORTED_TARGET libusb-1.0)        # RGB-D sensor discovery, hotplug
 pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)   # MJPEG frames
 pkg_check_modules(OPENNI2 REQUIRED IMPORTED_TARGET libopenni2)       # Asus Xtion / Orbbec
-pkg_check_modules(DLIB REQUIRED IMPORTED_TARGET dlib-1)              # face landmarks (compute/landmarks); names libblas/liblapack
+pkg_check_modules(DLIB REQUIRED dlib-1)  # face landmarks (compute/landmarks)
+# dlib-1.pc gives BLAS, LAPACK and its image libraries as full paths, which pkg_check_modules files as
+# link options (put before the objects, where the linker drops them: "DSO missing"), so link them as libraries.
+add_library(headon_dlib INTERFACE)
+target_link_libraries(headon_dlib INTERFACE ${pkgcfg_lib_DLIB_dlib} ${DLIB_LDFLAGS_OTHER} Threads::Threads)
 find_library(HEADON_OPENNI2_LIBRARY OpenNI2 REQUIRED)  # Debian's libopenni2.pc names /usr/lib, the library is multiarch
 set(FAKENECT_LIBRARY_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/fakenect CACHE PATH "Debian's fakenect playback libfreenect")
 set(HEADON_DLIB_SHAPE_PREDICTOR /usr/share/dlib/shape_predictor_68_face_landmarks.dat CACHE FILEPATH

@@ -29,7 +29,8 @@ void print_landmarks_help() {
     std::puts(
         "usage: headon landmarks (--image FILE | --faces DIR | --sequence DIR) [options]\n"
         "  --image FILE        find the best-scoring face and fit 68 landmarks (iBUG order)\n"
-        "    --truth FILE      .pts or .ljson labels: print the NME (outer-eye-corner normalised)\n"
+        "    --truth FILE      .pts or .ljson labels: fit the detected face on the labelled one, print the NME\n"
+        "                      (mean distance / the labels' outer-eye-corner distance, points 36 and 45)\n"
         "    --out FILE.png    the image with the landmarks (green; labels red)\n"
         "    --save-pts FILE   the landmarks as a .pts file (1-based, as iBUG writes them)\n"
         "  --faces DIR         every image in DIR with a .pts or .ljson of the same name: NME per image and mean\n"
@@ -39,7 +40,9 @@ void print_landmarks_help() {
         "    --check-every N         tracked frames between sanity searches (default 30, 0: never)\n"
         "  --model FILE        dlib 68-point predictor (default $HEADON_LANDMARK_MODEL or\n"
         "                      /usr/share/dlib/shape_predictor_68_face_landmarks.dat; iBUG 300-W: non-commercial)\n"
-        "  --upsample N        double the image N times before the face search (finds faces < 80 px; default 0)\n"
+        "  --upsample N        double the image N times before the face search (finds faces < 80 px; default 0);\n"
+        "                      with labels, a labelled face not found is searched for once more at N + 1\n"
+        "  --upsample-fixed    never search at N + 1\n"
         "  --json FILE         write the figures (nme_mean, nme_inner_mean, per image / per frame, ms)\n"
         "Exit 1 on bad input (missing or corrupt image or labels) or when no face is found.");
 }
@@ -87,7 +90,10 @@ int fail(const std::string& message) {
 }
 
 // One image: detect, fit, and with labels the NME. Returns the JSON record, or an error.
-Result<nlohmann::json> run_image(LandmarkDetector& detector, const std::filesystem::path& image_path,
+// `finer` (may be null): the same detector searching the image doubled once more, tried when the
+// labelled face is not among the first search's faces (faces under ~80 px, or one the coarser
+// pyramid scores below threshold).
+Result<nlohmann::json> run_image(LandmarkDetector& detector, LandmarkDetector* finer, const std::filesystem::path& image_path,
                                  const std::optional<std::filesystem::path>& truth_path,
                                  const std::optional<std::filesystem::path>& overlay,
                                  const std::optional<std::filesystem::path>& save_pts) {
@@ -99,13 +105,26 @@ Result<nlohmann::json> run_image(LandmarkDetector& detector, const std::filesyst
     }
     auto image = io::read_color(image_path);
     if (!image) return image.error();
-    const ImageFit fit = fit_best_face(detector, to_grey(*image));
-    if (!fit.detection) return make_error("no face found in " + quoted(image_path));
+    const GreyImage grey = to_grey(*image);
+    const std::optional<FaceBox> labelled = truth ? std::optional<FaceBox>(bounding_box(*truth)) : std::nullopt;
+    ImageFit fit = fit_face(detector, grey, labelled);
+    bool refined = false;
+    if (!fit.detection && finer) {
+        const double first_ms = fit.detect_ms;
+        fit = fit_face(*finer, grey, labelled);
+        fit.detect_ms += first_ms;
+        refined = true;
+    }
+    if (!fit.detection && fit.faces > 0)
+        return make_error("none of the " + std::to_string(fit.faces) + " face(s) found in " + quoted(image_path) +
+                          " is the labelled one in " + quoted(*truth_path));
+    if (!fit.detection) return make_error("no face found in " + quoted(image_path) + " (try --upsample 1 for small faces)");
     nlohmann::json record = {{"image", image_path.string()},         {"faces", fit.faces},
                              {"detection_score", fit.detection->score}, {"detect_ms", fit.detect_ms},
-                             {"fit_ms", fit.fit_ms}};
-    std::printf("%s: %d face(s), best score %.2f, detect %.1f ms, fit %.1f ms", image_path.filename().c_str(),
-                fit.faces, fit.detection->score, fit.detect_ms, fit.fit_ms);
+                             {"fit_ms", fit.fit_ms}, {"searched_finer", refined}};
+    std::printf("%s: %d face(s)%s, fitted score %.2f, detect %.1f ms, fit %.1f ms", image_path.filename().c_str(),
+                fit.faces, refined ? " on the image doubled once more" : "", fit.detection->score, fit.detect_ms,
+                fit.fit_ms);
     if (truth) {
         const double all = nme(fit.points, *truth).value(), inner = nme(fit.points, *truth, inner_points()).value();
         record["nme"] = all, record["nme_inner"] = inner;
@@ -129,6 +148,7 @@ int run_landmarks(Args& args) {
     const auto image = args.value("--image"), faces_dir = args.value("--faces"), sequence_dir = args.value("--sequence");
     const auto truth = args.value("--truth"), out = args.value("--out"), save_pts = args.value("--save-pts");
     const auto model = args.value("--model"), json_path = args.value("--json");
+    const bool upsample_fixed = args.flag("--upsample-fixed");
     const int upsample = args.integer("--upsample", 0);
     const int first = args.integer("--first", 0), last = args.integer("--last", -1);
     const int check_every = args.integer("--check-every", TrackerParams{}.check_every);
@@ -141,10 +161,17 @@ int run_landmarks(Args& args) {
     }
     auto detector = make_dlib_detector({.model_path = model.value_or(""), .upsample = upsample});
     if (!detector) return fail(detector.error().reason);
+    // With labels, a labelled face the search missed is searched for once more on a doubled image.
+    std::unique_ptr<LandmarkDetector> finer;
+    if ((truth || faces_dir) && !upsample_fixed && upsample < 3) {
+        auto made = make_dlib_detector({.model_path = model.value_or(""), .upsample = upsample + 1});
+        if (!made) return fail(made.error().reason);
+        finer = std::move(*made);
+    }
 
     nlohmann::json report = {{"detector", (*detector)->name()}};
     if (image) {
-        auto record = run_image(**detector, *image, truth, out, save_pts);
+        auto record = run_image(**detector, finer.get(), *image, truth, out, save_pts);
         if (!record) return fail(record.error().reason);
         report.update(*record);
     } else if (faces_dir) {
@@ -155,7 +182,7 @@ int run_landmarks(Args& args) {
         std::vector<double> all, inner;
         report["images"] = nlohmann::json::array();
         for (const Labelled& item : items) {
-            auto record = run_image(**detector, item.image, item.labels, std::nullopt, std::nullopt);
+            auto record = run_image(**detector, finer.get(), item.image, item.labels, std::nullopt, std::nullopt);
             if (!record) return fail(record.error().reason);
             all.push_back((*record)["nme"]), inner.push_back((*record)["nme_inner"]);
             report["images"].push_back(*record);

@@ -54,7 +54,8 @@ public:
         const dlib::pyramid_down<2> pyramid;  // what pyramid_up inverts
         for (const dlib::rect_detection& d : found)
         {
-            const dlib::drectangle r = m_upsample ? pyramid.rect_down(d.rect, unsigned(m_upsample)) : d.rect;
+            const dlib::drectangle r =
+                m_upsample ? pyramid.rect_down(dlib::drectangle(d.rect), unsigned(m_upsample)) : dlib::drectangle(d.rect);
             faces.push_back({{r.left(), r.top(), r.right() + 1, r.bottom() + 1}, d.detection_confidence});
         }
         std::sort(faces.begin(), faces.end(), [](const auto& a, const auto& b) { return a.score > b.score; });

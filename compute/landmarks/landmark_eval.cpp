@@ -16,16 +16,25 @@ double ms_since(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
-ImageFit fit_best_face(LandmarkDetector& detector, const GreyImage& image) {
+ImageFit fit_face(LandmarkDetector& detector, const GreyImage& image, const std::optional<FaceBox>& labelled) {
     ImageFit fit;
     auto start = std::chrono::steady_clock::now();
     const std::vector<FaceDetection> faces = detector.detect_faces(image);
     fit.detect_ms = ms_since(start);
     fit.faces = int(faces.size());
-    if (faces.empty()) return fit;
-    fit.detection = faces.front();
+    for (const FaceDetection& face : faces) {  // best score first
+        if (!labelled) {
+            fit.detection = face;
+            break;
+        }
+        const glm::dvec2 c = face.box.center();
+        const bool inside = c.x >= labelled->x0 && c.x < labelled->x1 && c.y >= labelled->y0 && c.y < labelled->y1;
+        if (inside && (!fit.detection || box_iou(face.box, *labelled) > box_iou(fit.detection->box, *labelled)))
+            fit.detection = face;
+    }
+    if (!fit.detection) return fit;
     start = std::chrono::steady_clock::now();
-    fit.points = detector.fit(image, faces.front().box);
+    fit.points = detector.fit(image, fit.detection->box);
     fit.fit_ms = ms_since(start);
     return fit;
 }

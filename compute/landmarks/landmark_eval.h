@@ -17,12 +17,16 @@
 namespace headon::landmarks {
 
 struct ImageFit {
-    int faces = 0;                   // how many the search found
-    std::optional<FaceDetection> detection;  // the best-scoring one
+    int faces = 0;                           // how many the search found
+    std::optional<FaceDetection> detection;  // the one fitted; nullopt: none (or none on the labelled face)
     LandmarkPoints points{};
     double detect_ms = 0, fit_ms = 0;
 };
-ImageFit fit_best_face(LandmarkDetector& detector, const GreyImage& image);
+// One search, then a fit in the best-scoring detection — or, given the labelled face's box (the
+// bounding box of its hand-placed points), in the detection that overlaps it most among those
+// whose centre lies inside it: an image may show several people (breakingbad.jpg does), and the
+// error of the face that was not labelled means nothing.
+ImageFit fit_face(LandmarkDetector& detector, const GreyImage& image, const std::optional<FaceBox>& labelled = {});
 
 struct FrameEvaluation {
     int frame = 0;
