@@ -37,7 +37,7 @@ void print_landmarks_help() {
         "  --sequence DIR      a sequence with ground-truth landmarks_2d (headon synth): tracked, NME per frame\n"
         "    --first N --last M      frames (default all)\n"
         "    --search-every-frame    run the face search on every frame instead of tracking\n"
-        "    --check-every N         tracked frames between sanity searches (default 30, 0: never)\n"
+        "    --check-every N         tracked frames between sanity searches (default 10, 0: never)\n"
         "  --model FILE        dlib 68-point predictor (default $HEADON_LANDMARK_MODEL or\n"
         "                      /usr/share/dlib/shape_predictor_68_face_landmarks.dat; iBUG 300-W: non-commercial)\n"
         "  --upsample N        double the image N times before the face search (finds faces < 80 px; default 0);\n"
@@ -205,6 +205,10 @@ int run_landmarks(Args& args) {
             if (f.found) {
                 fr["source"] = f.source == FitSource::detected ? "detected" : "tracked";
                 fr["nme"] = f.nme_all, fr["nme_inner"] = f.nme_inner;
+                fr["px"] = f.px_all, fr["px_inner"] = f.px_inner;
+                nlohmann::json points = nlohmann::json::array();
+                for (const glm::dvec2& p : f.points) points.push_back({p.x, p.y});
+                fr["landmarks_2d"] = points;
             }
             if (f.lost != LostReason::none) fr["lost"] = lost_reason_name(f.lost);
             report["frames"].push_back(fr);
@@ -213,7 +217,10 @@ int run_landmarks(Args& args) {
         const TrackerStats& s = eval->stats;
         report["frame_count"] = int(eval->frames.size()), report["missed"] = eval->missed;
         report["searches"] = s.searches, report["tracked"] = s.tracked;
-        report["lost"] = s.lost[1] + s.lost[2] + s.lost[3] + s.lost[4] + s.lost[5];
+        report["lost"] = s.lost[1] + s.lost[2] + s.lost[3] + s.lost[4] + s.lost[5] + s.lost[6];
+        nlohmann::json lost_by = nlohmann::json::object();
+        for (int r = 1; r < 7; ++r) lost_by[lost_reason_name(LostReason(r))] = s.lost[r];
+        report["lost_by_reason"] = lost_by;
         report["nme_mean"] = eval->mean_nme_all, report["nme_inner_mean"] = eval->mean_nme_inner;
         report["median_detected_ms"] = eval->median_detected_ms, report["median_tracked_ms"] = eval->median_tracked_ms;
         report["mean_ms"] = mean(ms);

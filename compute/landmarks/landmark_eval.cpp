@@ -84,11 +84,14 @@ Result<SequenceEvaluation> evaluate_sequence(LandmarkDetector& detector, const i
         f.found = face.has_value();
         if (face) {
             f.source = face->source;
+            f.points = face->points;
             auto all = nme(face->points, *truth);
             auto inner = nme(face->points, *truth, inner_points());
             if (!all) return make_error(where + ": " + all.error().reason);
             if (!inner) return make_error(where + ": " + inner.error().reason);
             f.nme_all = *all, f.nme_inner = *inner;
+            f.px_all = mean_distance_px(face->points, *truth).value();
+            f.px_inner = mean_distance_px(face->points, *truth, inner_points()).value();
             nme_all.push_back(f.nme_all), nme_inner.push_back(f.nme_inner);
             (face->source == FitSource::detected ? detected_ms : tracked_ms).push_back(f.ms);
         } else {

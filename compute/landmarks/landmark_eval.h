@@ -34,7 +34,9 @@ struct FrameEvaluation {
     FitSource source = FitSource::detected;
     LostReason lost = LostReason::none;  // why the previous track was given up this frame
     double nme_all = 0, nme_inner = 0;
+    double px_all = 0, px_inner = 0;  // the same errors in pixels (mean_distance_px)
     double ms = 0;  // the tracker's time for the frame (grey conversion included)
+    LandmarkPoints points{};  // when found
 };
 
 struct SequenceEvalOptions {

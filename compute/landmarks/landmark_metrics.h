@@ -19,6 +19,11 @@ struct NmeOptions {
 // normaliser (the truth's outer eye corners closer than 1 pixel).
 Result<double> nme(const LandmarkPoints& predicted, const LandmarkPoints& truth, const NmeOptions& options = {});
 
+// The mean point-to-point distance in pixels, without the normaliser (the same errors otherwise):
+// what a turned face is measured by, whose projected eye-corner distance tends to 0 at 90° yaw.
+Result<double> mean_distance_px(const LandmarkPoints& predicted, const LandmarkPoints& truth,
+                                const NmeOptions& options = {});
+
 inline NmeOptions inner_points() { return {.first = kFirstInnerLandmark, .last = kLandmarkCount - 1}; }
 
 }  // namespace headon::landmarks

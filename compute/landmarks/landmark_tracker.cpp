@@ -1,5 +1,6 @@
 #include "compute/landmarks/landmark_tracker.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace headon::landmarks {
@@ -17,21 +18,40 @@ const char* lost_reason_name(LostReason reason) {
         case LostReason::collapse: return "collapse";
         case LostReason::outside: return "outside";
         case LostReason::check_elsewhere: return "check_elsewhere";
+        case LostReason::unverified: return "unverified";
     }
     return "?";
 }
 
+namespace {
+
+// Where the face is and how big, measured so that turning the head does not change it: the
+// centroid of the inner points, and the nose-bridge-to-chin length (27 to 8), which yaw leaves
+// alone. (The landmark box's width shrinks with yaw; framing by it feeds back — a box too wide
+// for the face spreads the fit, whose wider box widens the next — and the track runs away.)
+struct Anchor {
+    glm::dvec2 center{0};
+    double size = 1;
+};
+Anchor anchor_of(const LandmarkPoints& points) {
+    Anchor a;
+    for (int i = kFirstInnerLandmark; i < kLandmarkCount; ++i) a.center += points[size_t(i)];
+    a.center /= double(kLandmarkCount - kFirstInnerLandmark);
+    a.size = std::max(glm::length(points[8] - points[27]), 1.0);
+    return a;
+}
+
+}  // namespace
+
 LandmarkTracker::Framing LandmarkTracker::framing_of(const FaceBox& detection, const LandmarkPoints& points) {
-    const FaceBox lb = bounding_box(points);
-    const glm::dvec2 size{std::max(lb.width(), 1.0), std::max(lb.height(), 1.0)};
-    return {(detection.center() - lb.center()) / size, glm::dvec2{detection.width(), detection.height()} / size};
+    const Anchor a = anchor_of(points);
+    return {(detection.center() - a.center) / a.size, glm::dvec2{detection.width(), detection.height()} / a.size};
 }
 
 FaceBox LandmarkTracker::frame_points(const LandmarkPoints& points) const {
-    const FaceBox lb = bounding_box(points);
-    const glm::dvec2 size{std::max(lb.width(), 1.0), std::max(lb.height(), 1.0)};
-    const glm::dvec2 center = lb.center() + m_framing.center_offset * size;
-    const glm::dvec2 half = 0.5 * m_framing.size_ratio * size;
+    const Anchor a = anchor_of(points);
+    const glm::dvec2 center = a.center + m_framing.center_offset * a.size;
+    const glm::dvec2 half = 0.5 * m_framing.size_ratio * a.size;
     return {center.x - half.x, center.y - half.y, center.x + half.x, center.y + half.y};
 }
 
@@ -67,6 +87,7 @@ std::optional<TrackedFace> LandmarkTracker::start_from_search(const GreyImage& i
     face.detection_score = best.score;
     m_framing = framing_of(best.box, face.points);
     m_track = face;
+    m_unverified = 0;
     return face;
 }
 
@@ -89,7 +110,14 @@ std::optional<TrackedFace> LandmarkTracker::next(const GreyImage& image) {
             }
             ++m_stats.searches;
             const std::vector<FaceDetection> faces = m_detector.detect_faces(image);
-            if (faces.empty()) {  // a frontal search misses turned faces; the fit still holds
+            if (faces.empty()) {  // a frontal search misses turned faces; the fit may still hold
+                if (++m_unverified >= m_params.max_unverified_checks) {
+                    m_last_lost = LostReason::unverified;
+                    ++m_stats.lost[int(m_last_lost)];
+                    ++m_stats.no_face;
+                    m_track.reset();
+                    return std::nullopt;  // this frame was searched: no face in it
+                }
                 ++m_stats.tracked;
                 face.frames_since_detection = 0;  // searched: wait another period before the next check
                 m_track = face;

@@ -4,11 +4,12 @@
 // frame's points give.
 //
 // The box. A detector frames faces in its own way (dlib's HOG box runs from the brows to just
-// below the lower lip, narrower than the jaw), and its landmark model expects that framing. So
-// when a detection starts a track, the tracker records where the detection box lies relative to
-// the bounding box of the landmarks fitted in it (offset of the centre and size, both in units of
-// the landmark box's size), and each later frame frames the face by applying that relation to the
-// previous frame's landmark box.
+// below the lower lip), and its landmark model expects that framing. So when a detection starts a
+// track, the tracker records where the detection box lies relative to the fitted landmarks —
+// the offset of its centre from the inner points' centroid and its width and height, in units of
+// the nose-bridge-to-chin length (points 27–8), which head yaw leaves unchanged — and each later
+// frame frames the face by applying that relation to the previous frame's points. (Framing by
+// the landmarks' bounding box instead ran away on turning heads: the box's width follows yaw.)
 //
 // The fit is lost (and the same frame is searched again) when any of these hold — all measurable
 // per frame, no detector-specific score needed (the first that holds is reported):
@@ -20,11 +21,15 @@
 //   rescale:   the landmark box's size changed by more than a factor `max_scale_step`
 //              (default 1.3);
 //   outside:   less than `min_inside` (default 0.5) of the landmark box lies in the image.
-// And every `check_every` tracked frames (default 30, one second at 30 fps) the image is searched
-// anyway: a detection overlapping the track (IoU ≥ `min_check_iou`, default 0.3) re-anchors the
-// framing relation (so slow drift cannot accumulate); a detection elsewhere with none on the
-// track means the track has wandered, and the detection replaces it; no detection at all keeps
-// the track (a frontal detector misses turned faces that the fit still follows).
+// And every `check_every` tracked frames (default 10, a third of a second at 30 fps) the image is
+// searched anyway: a detection overlapping the track (IoU ≥ `min_check_iou`, default 0.3) restarts
+// the track from it (so drift cannot accumulate); a detection elsewhere with none on the track
+// means the track has wandered, and the detection replaces it (check_elsewhere); no detection keeps
+// the track, since a frontal detector misses faces turned further than the fit still follows — but
+// after `max_unverified_checks` (default 2) such searches in a row the track is given up
+// (unverified). That last rule is what ends a track on a face turning to profile: dlib's fit keeps
+// a frontal-looking shape there, which no shape rule can tell from a good fit, and slides off the
+// face (measured on the studio's 180° turn, docs/accuracy.md).
 #include <optional>
 
 #include "compute/landmarks/landmark_detector.h"
@@ -36,8 +41,9 @@ struct TrackerParams {
     double max_scale_step = 1.3;
     double min_eye_spread = 0.2;
     double min_inside = 0.5;
-    int check_every = 30;  // 0: never search while tracking
+    int check_every = 10;  // 0: never search while tracking
     double min_check_iou = 0.3;
+    int max_unverified_checks = 2;
 };
 
 enum class FitSource : uint8_t {
@@ -45,7 +51,7 @@ enum class FitSource : uint8_t {
     tracked,   // fitted in the box that followed from the previous frame
 };
 
-enum class LostReason : uint8_t { none, jump, rescale, collapse, outside, check_elsewhere };
+enum class LostReason : uint8_t { none, jump, rescale, collapse, outside, check_elsewhere, unverified };
 const char* lost_reason_name(LostReason reason);
 
 struct TrackedFace {
@@ -58,7 +64,7 @@ struct TrackedFace {
 
 struct TrackerStats {
     int frames = 0, searches = 0, tracked = 0, no_face = 0;
-    int lost[6] = {};  // by LostReason
+    int lost[7] = {};  // by LostReason
 };
 
 class LandmarkTracker {
@@ -78,7 +84,7 @@ public:
     LostReason judge(const LandmarkPoints& previous, const LandmarkPoints& current, int width, int height) const;
 
 private:
-    struct Framing {  // detection box relative to the landmark box, in units of its size
+    struct Framing {  // detection box relative to the points' centroid, in units of their 27–8 length
         glm::dvec2 center_offset{0}, size_ratio{1};
     };
     static Framing framing_of(const FaceBox& detection, const LandmarkPoints& points);
@@ -91,6 +97,7 @@ private:
     Framing m_framing;
     TrackerStats m_stats;
     LostReason m_last_lost = LostReason::none;
+    int m_unverified = 0;  // searches in a row, while tracking, that found no face
 };
 
 }  // namespace headon::landmarks

@@ -76,3 +76,4 @@ set_tests_properties(e2e.odometry_missing_frame e2e.odometry_corrupt_png PROPERT
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e/convert.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e/capture.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/e2e/synth.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/e2e/landmarks.cmake)

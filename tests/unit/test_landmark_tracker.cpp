@@ -198,4 +198,15 @@ TEST(LandmarkTracker, ThePeriodicSearchReanchorsOrReplacesAWanderedTrack) {
     EXPECT_EQ(face->source, FitSource::tracked);
     EXPECT_EQ(tracker.last_lost(), LostReason::none);
     EXPECT_NEAR(face->points[kOuterEyeLeft].x, 120 + 0.3 * 160, 1e-9);
+
+    // A second empty search in a row gives the track up: the frame has no face.
+    for (int frame = 0; frame < 4; ++frame) ASSERT_TRUE(tracker.next(kImage));
+    face = tracker.next(kImage);
+    EXPECT_FALSE(face.has_value());
+    EXPECT_EQ(tracker.last_lost(), LostReason::unverified);
+    EXPECT_EQ(tracker.stats().lost[int(LostReason::unverified)], 1);
+    detector.search_blind = false;
+    face = tracker.next(kImage);
+    ASSERT_TRUE(face.has_value());
+    EXPECT_EQ(face->source, FitSource::detected);
 }
