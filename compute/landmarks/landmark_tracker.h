@@ -1,21 +1,22 @@
 #pragma once
-// Detect once, then follow: the HOG search costs 20–40 landmark fits, so LandmarkTracker searches
-// only when it has no face, and otherwise fits this frame's points in the box that the previous
-// frame's points give.
+// Detect once, then follow: a HOG search of a 640×480 frame costs about six tracked fits here
+// (40–64 ms against 9–11 ms, docs/accuracy.md), so LandmarkTracker searches only when it has no
+// face, and otherwise fits this frame's points in the box that the previous frame's points give.
 //
-// The box. A detector frames faces in its own way (dlib's HOG box runs from the brows to just
-// below the lower lip), and its landmark model expects that framing. So when a detection starts a
-// track, the tracker records where the detection box lies relative to the fitted landmarks —
-// the offset of its centre from the inner points' centroid and its width and height, in units of
-// the nose-bridge-to-chin length (points 27–8), which head yaw leaves unchanged — and each later
-// frame frames the face by applying that relation to the previous frame's points. (Framing by
-// the landmarks' bounding box instead ran away on turning heads: the box's width follows yaw.)
+// The box. A detector frames faces in its own way (dlib's HOG box is a square over brows, eyes,
+// nose and mouth, narrower than the jaw), and its landmark model expects that framing. So when a
+// detection starts a track, the tracker records where the detection box lies relative to the
+// fitted landmarks — the offset of its centre from the inner points' centroid and its width and
+// height, in units of the nose-bridge-to-chin length (points 27–8), which head yaw leaves
+// unchanged — and each later frame frames the face by applying that relation to the previous
+// frame's points. (Framing by the landmarks' bounding box instead ran away on turning heads: the
+// box's width follows yaw.)
 //
 // The fit is lost (and the same frame is searched again) when any of these hold — all measurable
 // per frame, no detector-specific score needed (the first that holds is reported):
 //   collapse:  the outer-eye-corner distance fell below `min_eye_spread` × the landmark box's
-//              width (default 0.2; about 0.6 for a frontal face, 0.35 at 60° yaw), i.e. the
-//              shape has degenerated;
+//              width (default 0.2; dlib's fits measured 0.44–0.60 on the studio's −60…+60°
+//              turn), i.e. the shape has degenerated;
 //   jump:      the landmark box's centre moved by more than `max_jump` × its previous size
 //              (default 0.35: faces at 30 fps move a few percent of their size per frame);
 //   rescale:   the landmark box's size changed by more than a factor `max_scale_step`

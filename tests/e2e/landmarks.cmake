@@ -15,7 +15,8 @@ headon_e2e(landmarks_image_overlay
           --out ${LANDMARKS_OUT}/lenna_overlay.png --save-pts ${LANDMARKS_OUT}/lenna.pts --json ${LANDMARKS_OUT}/lenna.json
   JSON ${LANDMARKS_OUT}/lenna.json CHECKS "nme<=0.05;faces>=1")
 
-# A talking synthetic actor, tracked: one search, then every frame followed (2 s at 30 fps).
+# A talking synthetic actor, tracked (20 frames at 30 fps): the first frame's search and one sanity
+# search after 10 tracked frames (landmark_tracker.h), every other frame followed.
 # Thresholds: measured NME 5.1 % (inner 51: 3.7 %) on seed 1 — docs/accuracy.md — × about 1.5.
 headon_e2e(landmarks_synth_sequence_setup
   COMMAND ${HEADON_TOOL} synth --actor 3 --scenario performance --frames 20 --out ${LANDMARKS_OUT}/performance
@@ -24,7 +25,7 @@ set_tests_properties(e2e.landmarks_synth_sequence_setup PROPERTIES FIXTURES_REQU
                      FIXTURES_SETUP landmarks_sequence)
 headon_e2e(landmarks_synth_sequence
   COMMAND ${HEADON_TOOL} landmarks --sequence ${LANDMARKS_OUT}/performance --json ${LANDMARKS_OUT}/performance.json
-  JSON ${LANDMARKS_OUT}/performance.json CHECKS "missed<=0;searches<=1;tracked>=19;nme_mean<=0.077;nme_inner_mean<=0.056")
+  JSON ${LANDMARKS_OUT}/performance.json CHECKS "missed<=0;searches<=2;tracked>=18;nme_mean<=0.077;nme_inner_mean<=0.056")
 set_tests_properties(e2e.landmarks_synth_sequence PROPERTIES FIXTURES_REQUIRED landmarks_sequence)
 
 # Bad input: a clear message naming the file, a non-zero exit.
