@@ -40,7 +40,7 @@ void print_landmarks_help() {
         "    --check-every N         tracked frames between sanity searches (default 10, 0: never)\n"
         "  --model FILE        dlib 68-point predictor (default $HEADON_LANDMARK_MODEL or\n"
         "                      /usr/share/dlib/shape_predictor_68_face_landmarks.dat; iBUG 300-W: non-commercial)\n"
-        "  --upsample N        double the image N times before the face search (finds faces < 80 px; default 0);\n"
+        "  --upsample N        double the image N (0..2) times before the face search (finds faces < 80 px; default 0);\n"
         "                      with labels, a labelled face not found is searched for once more at N + 1\n"
         "  --upsample-fixed    never search at N + 1\n"
         "  --json FILE         write the figures (nme_mean, nme_inner_mean, per image / per frame, ms)\n"
@@ -149,9 +149,9 @@ int run_landmarks(Args& args) {
     const auto truth = args.value("--truth"), out = args.value("--out"), save_pts = args.value("--save-pts");
     const auto model = args.value("--model"), json_path = args.value("--json");
     const bool upsample_fixed = args.flag("--upsample-fixed");
-    const int upsample = args.integer("--upsample", 0);
-    const int first = args.integer("--first", 0), last = args.integer("--last", -1);
-    const int check_every = args.integer("--check-every", TrackerParams{}.check_every);
+    const int upsample = args.integer("--upsample", 0, 0, 2);
+    const int first = args.integer("--first", 0, 0, 10000000), last = args.integer("--last", -1, -1, 10000000);
+    const int check_every = args.integer("--check-every", TrackerParams{}.check_every, 0, 100000);
     const bool search_every_frame = args.flag("--search-every-frame");
     if (!args.finish("landmarks")) return 2;
     if (int(image.has_value()) + int(faces_dir.has_value()) + int(sequence_dir.has_value()) != 1) {
