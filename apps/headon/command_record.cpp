@@ -43,6 +43,12 @@ int run_record(Args& args) {
     }
     if (frames) options.frames = uint64_t(*frames);
     if (seconds) options.seconds = *seconds;
+    // A spec that does not parse is a bad argument (exit 2, like every refused option); a device
+    // that cannot be opened is input the tool cannot use (exit 1).
+    if (auto parsed = capture::parse_source_spec(*spec); !parsed) {
+        std::fprintf(stderr, "headon record: --source: %s\n", parsed.error().reason.c_str());
+        return 2;
+    }
     auto source = capture::open_source(*spec, {.reconnect_attempts = attempts, .reconnect_interval_ms = 500});
     if (!source) {
         std::fprintf(stderr, "headon record: %s\n", source.error().reason.c_str());

@@ -63,7 +63,7 @@ headon_e2e(record_absurd_frames EXPECT_FAIL 2
   EXPECT_OUTPUT "--frames '0' is out of range; expected an integer in 1 .. 100000000")
 headon_e2e(record_absurd_fps EXPECT_FAIL 1
   COMMAND ${HEADON_TOOL} record --source v4l2:/dev/video0?fps=100000 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "option fps=100000 is not an integer in .1, 1000.")
-headon_e2e(record_unknown_kind EXPECT_FAIL 1
+headon_e2e(record_unknown_kind EXPECT_FAIL 2
   COMMAND ${HEADON_TOOL} record --source webcam:0 --out ${CAPTURE_OUT}/none EXPECT_OUTPUT "source 'webcam:0': unknown kind 'webcam' [(]v4l2, kinect")
 headon_e2e(devices_lists_capture
   COMMAND ${HEADON_TOOL} devices EXPECT_OUTPUT "cameras and sensors:.*searched V4L2.*searched OpenNI2")
