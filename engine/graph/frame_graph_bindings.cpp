@@ -58,10 +58,11 @@ bool PassContext::check_bindings(const std::string& pipeline, const std::vector<
         std::string name = !b ? " (not declared by the shader)" : b->name.empty() ? "" : " ('" + b->name + "')";
         return "set 0 binding " + std::to_string(i) + name + " of " + pipeline;
     };
-    const std::string prefix = "pass '" + pass.name + "' ";
+    // Messages are built only on failure: this runs for every dispatch of every frame.
+    auto prefix = [&] { return "pass '" + pass.name + "' "; };
 
     if (bindings.size() != layout.size()) {
-        std::string message = prefix + "binds " + std::to_string(bindings.size()) + " handle" +
+        std::string message = prefix() + "binds " + std::to_string(bindings.size()) + " handle" +
                               (bindings.size() == 1 ? "" : "s") + " to " + pipeline + ", which has " +
                               std::to_string(layout.size()) + " binding" + (layout.size() == 1 ? "" : "s") + ": ";
         if (bindings.size() < layout.size()) {
@@ -83,7 +84,7 @@ bool PassContext::check_bindings(const std::string& pipeline, const std::vector<
         const std::string& resource = m_graph.m_resources[handle.index].name;
         const bool image = handle.kind == Binding::Kind::image;
         if (image != is_image(kind)) {
-            report(prefix + "binds " + (image ? "image" : "buffer") + " '" + resource + "' to " + binding_name(slot) +
+            report(prefix() + "binds " + (image ? "image" : "buffer") + " '" + resource + "' to " + binding_name(slot) +
                    ", a " + gpu::binding_kind_name(kind));
             continue;
         }
@@ -94,24 +95,24 @@ bool PassContext::check_bindings(const std::string& pipeline, const std::vector<
                 use = &u;
         if (!use) continue;
         if (!compatible(use->access, kind)) {
-            report(prefix + "declares '" + resource + "' " + access_name(use->access) + " but binds it to " +
+            report(prefix() + "declares '" + resource + "' " + access_name(use->access) + " but binds it to " +
                    binding_name(slot) + ", a " + gpu::binding_kind_name(kind) + ", which needs " + accesses_for(kind));
             continue;
         }
         const gpu::ShaderBinding* sb = shader.find(0, slot);
         const bool shader_reads = sb && sb->reads, shader_writes = sb && sb->writes;
         const bool declared_write = describe_access(use->access, pass.kind).writes;
-        const std::string declared = std::string(" (") + access_name(use->access) + ")";
+        auto declared = [&] { return std::string(" (") + access_name(use->access) + ")"; };
         if (shader_writes && !declared_write)
-            report(prefix + "declares '" + resource + "' read-only" + declared + " but binds it to " +
+            report(prefix() + "declares '" + resource + "' read-only" + declared() + " but binds it to " +
                    binding_name(slot) + ", which the shader writes (not readonly in GLSL): declare the write in "
                    "setup, or make the binding readonly");
         else if (declared_write && !shader_writes)
-            report(prefix + "declares a write of '" + resource + "'" + declared + " but binds it to " +
+            report(prefix() + "declares a write of '" + resource + "'" + declared() + " but binds it to " +
                    binding_name(slot) + ", which the shader " +
                    (sb && sb->used ? "only reads (readonly in GLSL)" : "never uses") + ": the write never happens");
         else if (use->access == Access::storage_write && shader_reads)
-            report(prefix + "declares '" + resource + "' storage_write, which does not keep its previous contents, "
+            report(prefix() + "declares '" + resource + "' storage_write, which does not keep its previous contents, "
                    "but binds it to " + binding_name(slot) + ", which the shader also reads (not writeonly in GLSL): "
                    "declare storage_read_write, or make the binding writeonly");
     }
