@@ -93,6 +93,21 @@ Result<Image<uint16_t>> read_depth_png(const std::filesystem::path& path) {
     return image;
 }
 
+Result<Image<uint8_t>> read_grey_png(const std::filesystem::path& path) {
+    auto bytes = read_bytes(path, "grey PNG");
+    if (!bytes) return bytes.error();
+    static const unsigned char signature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (bytes->size() < sizeof(signature) || std::memcmp(bytes->data(), signature, sizeof(signature)) != 0)
+        return make_error("grey PNG " + quoted(path) + ": not a PNG file (bad signature)");
+    auto mat = decode(*bytes, cv::IMREAD_UNCHANGED, path, "grey PNG");
+    if (!mat) return mat.error();
+    if (mat->type() != CV_8UC1)
+        return make_error("grey PNG " + quoted(path) + ": expected 8-bit unsigned, 1 channel; got " + describe_type(*mat));
+    Image<uint8_t> image(mat->cols, mat->rows);
+    for (int y = 0; y < mat->rows; ++y) std::memcpy(&image.at(0, y), mat->ptr<uint8_t>(y), size_t(mat->cols));
+    return image;
+}
+
 Result<Image<glm::u8vec3>> read_color(const std::filesystem::path& path) {
     auto bytes = read_bytes(path, "colour image");
     if (!bytes) return bytes.error();

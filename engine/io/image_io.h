@@ -24,6 +24,11 @@ Result<Image<uint16_t>> read_depth_png(const std::filesystem::path& path);
 // alone would return as a full-size image with a grey bottom).
 Result<Image<glm::u8vec3>> read_color(const std::filesystem::path& path);
 
+// An 8-bit single-channel PNG (a mask or an alpha matte: 0 = background … 255 = foreground).
+// Errors: missing file, not a PNG, corrupt or truncated, any other type (RGB, 16-bit) — refused,
+// never converted.
+Result<Image<uint8_t>> read_grey_png(const std::filesystem::path& path);
+
 // Ok when width × height equals the expected size; otherwise an error naming the file and both sizes,
 // e.g. "'a/depth.png' is 320x240, expected 640x480".
 Result<void> check_image_size(const std::filesystem::path& path, int width, int height,

@@ -70,6 +70,12 @@ Result<void> write_png_rgb(const std::filesystem::path& path, const Image<glm::u
     return encode_png(path, bgr);
 }
 
+Result<void> write_png_grey(const std::filesystem::path& path, const Image<uint8_t>& image) {
+    if (image.empty()) return make_error("cannot write " + quoted(path) + " (empty grey image)");
+    const cv::Mat mat(image.height, image.width, CV_8UC1, const_cast<uint8_t*>(image.pixels.data()));
+    return encode_png(path, mat);
+}
+
 Result<void> write_exr_depth(const std::filesystem::path& path, const Image<float>& metres) {
     if (metres.empty()) return make_error("cannot write " + quoted(path) + " (empty depth image)");
     try {

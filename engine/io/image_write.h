@@ -15,6 +15,8 @@ namespace headon::io {
 
 Result<void> write_png_u16(const std::filesystem::path& path, const Image<uint16_t>& image);
 Result<void> write_png_rgb(const std::filesystem::path& path, const Image<glm::u8vec3>& image);
+// 8-bit grey (masks, alpha mattes).
+Result<void> write_png_grey(const std::filesystem::path& path, const Image<uint8_t>& image);
 
 // One FLOAT channel named "Z", ZIP-compressed (lossless), so every float reads back bit for bit.
 Result<void> write_exr_depth(const std::filesystem::path& path, const Image<float>& metres);
