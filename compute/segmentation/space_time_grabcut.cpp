@@ -63,9 +63,10 @@ std::vector<cv::Mat> consolidate(const std::vector<const std::vector<cv::Mat>*>&
         mean_label[size_t(t)] /= double(labelings.size());
     }
     for (int t = 0; t < frames; ++t) {
-        cv::Mat value = mean_label[size_t(t)];
+        // Into a fresh image: blurring into mean_label[t] would feed this frame's average into the next's.
+        cv::Mat value = radius > 0 ? cv::Mat() : mean_label[size_t(t)];
         if (radius > 0) {
-            cv::Mat sum = cv::Mat::zeros(value.size(), CV_32F);
+            cv::Mat sum = cv::Mat::zeros(mean_label[size_t(t)].size(), CV_32F);
             int count = 0;
             for (int u = std::max(0, t - radius); u <= std::min(frames - 1, t + radius); ++u, ++count) sum += mean_label[size_t(u)];
             cv::blur(sum / double(count), value, cv::Size(2 * radius + 1, 2 * radius + 1), cv::Point(-1, -1),
