@@ -14,6 +14,7 @@
 #include "compute/segmentation/space_time_grabcut.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/image_io.h"
+#include "engine/io/image_probe.h"
 #include "engine/io/image_write.h"
 #include "engine/io/sequence.h"
 #include "engine/io/tum_trajectory.h"
@@ -158,12 +159,13 @@ Result<LoadedSegmentationInput> load_segmentation_input(const SegmentationSource
                 return make_error("--groundtruth: " + quoted(s.sequence / io::kGroundTruthJson) + ": frame " +
                                   std::to_string(index) + " has no masks.foreground");
             const std::filesystem::path mask_path = s.sequence / (*masks)["foreground"].get<std::string>();
+            // The size first (from the header): a mask of another image is the likelier mistake.
+            if (auto header = io::probe_image(mask_path); header && (header->width != camera.width || header->height != camera.height))
+                return make_error("--groundtruth: the true mask " + quoted(mask_path) + " is " +
+                                  size_text(header->width, header->height) + ", the sequence's frames are " +
+                                  size_text(camera.width, camera.height));
             auto mask = io::read_grey_png(mask_path);
             if (!mask) return make_error("--groundtruth: " + mask.error().reason);
-            if (mask->width != camera.width || mask->height != camera.height)
-                return make_error("--groundtruth: the true mask " + quoted(mask_path) + " is " +
-                                  size_text(mask->width, mask->height) + ", the sequence's frames are " +
-                                  size_text(camera.width, camera.height));
             out.truth.push_back(cv::Mat(mask->height, mask->width, CV_8U, mask->pixels.data()).clone());
         }
     }
