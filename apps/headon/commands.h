@@ -68,6 +68,7 @@ int run_synth(Args& args), run_bench_synth(Args& args);  // synthetic studio (is
 int run_bench_tsdf(Args& args);  // TSDF against Open3D (issue 5, bench_tsdf.cpp)
 int run_record(Args& args), run_play(Args& args), run_fakenect_dump(Args& args), run_bench_capture(Args& args);  // capture (issue 3)
 int run_landmarks(Args& args);  // 68 facial landmarks and their NME (issue 9, item 1)
+int run_eyes(Args& args);       // eye calibration: head poses, gaze classes, eye textures (issue 9, item 8)
 void print_capture_devices();
 
 }  // namespace headon::cli

@@ -24,6 +24,7 @@ void print_usage() {
         "  play DIR [--realtime] [--compare REF]   play a sequence, print rate, jitter, drops\n"
         "  fakenect-dump --from DIR --out DUMP   Kinect frames → a fakenect recording (tests)\n"
         "  landmarks --image FILE [--truth PTS] | --faces DIR | --sequence DIR   68 face landmarks, NME\n"
+        "  eyes --sequence EYES --proxy MESH.ply --out EYEDIR   head poses, gaze classes, eye textures (see `headon eyes --help`)\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
     if (command == "play") return headon::cli::run_play(args);
     if (command == "fakenect-dump") return headon::cli::run_fakenect_dump(args);
     if (command == "landmarks") return headon::cli::run_landmarks(args);
+    if (command == "eyes") return headon::cli::run_eyes(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;

@@ -1,0 +1,64 @@
+#pragma once
+// The head pose of an eye-calibration frame by projective point-to-plane ICP against the fused
+// proxy (paper §4.1: "for the eye calibration sequence, we also estimate the rigid pose for each
+// frame, by fitting the previously obtained model using a projective point-to-plane ICP").
+// One frame graph per call: the proxy drawn by the raster pass (compute/raster) at the starting
+// pose, its depth turned into a pyramid (compute/depth), the frame's depth pyramid, and the
+// coarse-to-fine alignment of compute/icp; one readback of the ICP state and the drawn depth.
+// No new kernel: the passes are the existing raster, depth and ICP ones.
+#include <memory>
+
+#include <glm/ext/matrix_double4x4.hpp>
+
+#include "compute/depth/depth_params.h"
+#include "compute/icp/icp_params.h"
+#include "engine/gpu/context.h"
+#include "engine/gpu/resources.h"
+#include "engine/graph/transient_pool.h"
+#include "engine/io/mesh_file.h"
+#include "engine/util/camera.h"
+#include "engine/util/image.h"
+
+namespace headon::eyes {
+
+struct ProxyTrackerParams {
+    depth::DepthParams depth{.bilateral_radius = 0};  // as odometry: smoothing shifts the geometry
+    icp::IcpParams icp;
+    float agreement_m = 0.01f;  // a drawn proxy pixel "agrees" with the frame within this depth difference
+};
+
+struct ProxyAlignment {
+    glm::dmat4 camera_from_proxy{1.0};  // after the alignment
+    float inliers = 0;                  // ICP correspondences of the last step
+    // The proxy drawn at the *starting* pose against the frame's depth: of the drawn pixels where
+    // the frame has depth, the fraction within agreement_m, and the median |difference|.
+    double agreement = 0, median_difference_mm = 0;
+    size_t compared = 0, drawn = 0;
+};
+
+class ProxyTracker {
+public:
+    // Errors: invalid intrinsics or parameters, an empty proxy, GPU allocation.
+    static Result<std::unique_ptr<ProxyTracker>> create(gpu::Context& context, const Intrinsics& intrinsics,
+                                                        const io::TriangleMesh& proxy, const ProxyTrackerParams& params);
+
+    // Aligns the proxy, starting at `start` (proxy → camera), to the frame's depth.
+    Result<ProxyAlignment> align(const Image<uint16_t>& depth_mm, const glm::dmat4& start);
+
+    // The proxy's depth drawn at `camera_from_proxy` (metres, 0 where empty), e.g. to lift points.
+    Result<Image<float>> draw_depth(const glm::dmat4& camera_from_proxy);
+
+private:
+    ProxyTracker(gpu::Context& context, const Intrinsics& intrinsics, const ProxyTrackerParams& params);
+
+    gpu::Context& m_context;
+    Intrinsics m_intrinsics;
+    ProxyTrackerParams m_params;
+    graph::TransientPool m_pool;
+    gpu::Buffer m_positions, m_triangles, m_state;
+    std::vector<glm::vec4> m_position_data;
+    std::vector<glm::uvec4> m_triangle_data;
+    bool m_uploaded = false;
+};
+
+}  // namespace headon::eyes
