@@ -76,13 +76,13 @@ int run_eyes(Args& args) {
     const eyes::EyeCalibrationParams params;
     std::unique_ptr<Progress> progress;
     std::string stage;
-    auto calibration = eyes::calibrate_eyes(*gpu, **detector, input, params, [&](const char* s, size_t done, size_t total) {
+    auto calibration = eyes::calibrate_eyes(*gpu, **detector, input, params, [&](const char* s, size_t done, size_t total, const std::string& details) {
         if (stage != s) {
             if (progress) progress->end_line();
             stage = s;
             progress = std::make_unique<Progress>(std::string("headon eyes: ") + s, total);
         }
-        progress->update(done);
+        progress->update(done, "%s", details.c_str());
     });
     if (progress) progress->end_line();
     if (!calibration) {

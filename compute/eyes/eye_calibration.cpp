@@ -153,7 +153,12 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
         if (!twice) return twice.error();
         if (twice->agreement > best_agreement)
             best_agreement = twice->agreement, best_pose = twice->camera_from_proxy, out.start_candidate = index;
-        if (progress) progress("start search", c + 1, candidates);
+        if (progress) {
+            char details[96];
+            std::snprintf(details, sizeof(details), "body pose %zu: %.1f %% agree (best %.1f %%)", index,
+                          100 * twice->agreement, 100 * best_agreement);
+            progress("start search", c + 1, candidates, details);
+        }
     }
     auto refined = (*tracker)->align(first->depth_mm, best_pose);
     if (!refined) return refined.error();
@@ -203,7 +208,11 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
         out.camera_from_proxy.push_back(a.camera_from_proxy);
         crops[i] = crop_eyes(first->color, *camera, out.crop, a.camera_from_proxy);
         appearance[i] = appearance_vector(crops[i]);
-        if (progress) progress("frame", i + 1, n);
+        if (progress) {
+            char details[64];
+            std::snprintf(details, sizeof(details), "%.1f %% agree, %.0f inliers", 100 * a.agreement, a.inliers);
+            progress("frame", i + 1, n, details);
+        }
     }
     const double tracking_seconds = seconds_since(tracking_started) - landmark_seconds;
 
@@ -217,7 +226,7 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
     out.gaze = segment_gaze(appearance, fps, gaze_params);
     const double gaze_seconds = seconds_since(gaze_started);
 
-    // One texture per class: fixation frames with the lid still (closure ≤ open_closure), closed frames.
+    // One texture per class: its fixation frames with the lid still, or its closed frames.
     const auto texture_started = Clock::now();
     for (int k = 0; k <= k_count; ++k) {
         EyeClass c;
@@ -226,7 +235,7 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
         if (!c.closed) c.yaw_deg = params.grid.yaw_deg(k), c.pitch_deg = params.grid.pitch_deg(k);
         std::vector<const Image<glm::vec3>*> members;
         for (size_t i = 0; i < n; ++i)
-            if (out.gaze.labels[i] == k && (c.closed || out.gaze.closure[i] <= gaze_params.open_closure))
+            if (out.gaze.labels[i] == k && (c.closed || out.gaze.lid_still[i]))
                 c.frames.push_back(i), members.push_back(&crops[i]);
         if (members.empty())  // e.g. no blink: the class keeps an empty (black) texture
             c.texture = Image<glm::u8vec3>(out.crop.width, out.crop.height);

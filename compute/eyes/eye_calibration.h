@@ -42,7 +42,9 @@ struct EyeCalibrationParams {
     int start_candidates = 10;    // body poses tried as the first frame's start
     // The aligned proxy must agree with the frame's depth (fraction of its drawn pixels within
     // tracker.agreement_m) at least this much, else the recording is not of the proxy's person.
-    double min_agreement = 0.7;
+    // Measured (docs/accuracy.md, "Eye calibration"): the actor's own proxy ≥ 99 %, another
+    // actor's ≤ 77 %; the bar sits between, clear of both.
+    double min_agreement = 0.9;
     int crop_width = 128;
 };
 
@@ -72,8 +74,8 @@ struct EyeCalibration {
     nlohmann::json seconds;                     // per stage
 };
 
-// (stage, done, total) for a progress line.
-using EyeProgress = std::function<void(const char* stage, size_t done, size_t total)>;
+// (stage, done, total, details) for a progress line.
+using EyeProgress = std::function<void(const char* stage, size_t done, size_t total, const std::string& details)>;
 
 // Errors name the file or the reason: a missing proxy or poses file, a truncated frame, an eye
 // sequence of another camera than the body's ("intrinsics/size differ"), a person who does not

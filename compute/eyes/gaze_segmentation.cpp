@@ -141,9 +141,23 @@ GazeSegmentation segment_gaze(const Frames& frames, double fps, const GazeSegmen
     }
 
     // 2. The fixation segments over the frames with open eyes.
-    std::vector<float> weights(n);
-    for (size_t i = 0; i < n; ++i) weights[i] = out.closure[i] <= params.open_closure ? 1.f : 0.f;
+    // A frame next to one whose lid moves is left out too: at a blink's edges the lid has barely
+    // begun to move (closure < open_closure), yet that already outweighs a 10° gaze step.
+    std::vector<float> weights(n, 1.f);
+    for (size_t i = 0; i < n; ++i)
+        if (out.closure[i] > params.open_closure)
+            for (long j = long(i) - params.blink_margin_frames; j <= long(i) + params.blink_margin_frames; ++j)
+                if (j >= 0 && j < long(n)) weights[size_t(j)] = 0.f;
     out.segment_start = piecewise_constant_splits(frames, weights, k_count);
+    for (float w : weights) out.lid_still.push_back(w > 0);
+    // A split next to frames the fit did not see (a blink at a saccade) could lie anywhere in that
+    // run at the same cost; the saccade's moment is unknown, so the run is shared half and half.
+    for (size_t k = 1; k < out.segment_start.size(); ++k) {
+        size_t lo = out.segment_start[k], hi = out.segment_start[k];
+        while (lo > out.segment_start[k - 1] + 1 && weights[lo - 1] <= 0) --lo;
+        while (hi < n && weights[hi] <= 0) ++hi;
+        if (lo < hi) out.segment_start[k] = (lo + hi + 1) / 2;
+    }
     out.segment.assign(n, 0);
     for (int k = 0; k < k_count; ++k) {
         const size_t end = k + 1 < k_count ? out.segment_start[size_t(k) + 1] : n;
@@ -169,15 +183,16 @@ GazeSegmentation segment_gaze(const Frames& frames, double fps, const GazeSegmen
             continue;
         }
         out.labels[i] = k;
-        if (out.closure[i] > params.open_closure) continue;  // the lid, not the gaze, moves it
-        // Next to a split: a frame nearer the midpoint of the two means than its own is mid-saccade.
+        if (weights[i] <= 0) continue;  // the lid, not the gaze, moves it
+        // Next to a split: a frame gone more than a quarter of the way from its own segment's mean
+        // toward the neighbour's is mid-saccade. Measured along the line between the two means, so
+        // the sensor noise (spread over every pixel) hardly enters.
         for (int other : {k - 1, k + 1}) {
             if (other < 0 || other >= k_count) continue;
             const size_t boundary = out.segment_start[size_t(std::max(k, other))];
             if (std::labs(long(i) - long(boundary)) > 1) continue;
-            const double own = squared_distance(frames[i], means[size_t(k)]);
-            const double step = squared_distance(means[size_t(k)], means[size_t(other)]);
-            if (own > 0.25 * step) out.labels[i] = k_transition;
+            if (projection(frames[i], means[size_t(k)], means[size_t(other)]) > params.transition_fraction)
+                out.labels[i] = k_transition;
         }
     }
     return out;

@@ -19,9 +19,11 @@
 //     points: the K−1 splits that minimise the summed squared departure of each frame from its
 //     segment's mean). Segment k is target k. No threshold decides where a saccade is: the fit
 //     puts the K−1 splits at the K−1 largest appearance changes that keep segments in order.
-//     Frames the lid was moving in keep the segment their time falls in.
-// A frame next to a split whose appearance lies nearer the midpoint between the two segments'
-// means than its own segment's mean is a "transition" (mid-saccade): it gets no class.
+//     Frames the lid was moving in (and their neighbours) keep the segment their time falls in; a
+//     run of them at a split is shared half and half between the two segments.
+// A frame next to a split whose appearance has gone more than `transition_fraction` of the way
+// from its segment's mean toward the neighbouring segment's is a "transition" (mid-saccade): it
+// gets no class.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -35,6 +37,8 @@ struct GazeSegmentationParams {
     double median_window_s = 0.3;    // half-width of the temporal median (longer than a blink's half)
     double closed_closure = 0.5;     // t above: closed (the studio's "more than half closed")
     double open_closure = 0.1;       // t above: the lid is moving; the frame does not shape the fixation fit
+    int blink_margin_frames = 1;     // … nor do its neighbours this many frames either side
+    double transition_fraction = 0.25;
     // A departure this many times the median departure marks a real blink; below it the sequence is
     // taken to have none (then no frame is closed).
     double blink_departure_ratio = 10.0;
@@ -45,6 +49,7 @@ struct GazeSegmentation {
     std::vector<int> labels;
     std::vector<double> closure;       // t per frame
     std::vector<int> segment;          // the fixation segment each frame's time falls in, 0..K−1
+    std::vector<bool> lid_still;       // the frame shaped the fixation fit (no lid motion at or next to it)
     std::vector<size_t> segment_start; // first frame of each segment (K entries)
     bool blinks_found = false;
 };
