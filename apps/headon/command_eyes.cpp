@@ -65,6 +65,18 @@ int run_eyes(Args& args) {
         std::fprintf(stderr, "headon eyes: --picture must end in .png, got '%s'\n", picture_path->c_str());
         return 2;
     }
+    // Refused before any work rather than after it: an --out folder that cannot be written.
+    const std::filesystem::path out_path(*out_dir);
+    if (const auto parent = out_path.parent_path(); !parent.empty() && !std::filesystem::is_directory(parent)) {
+        std::fprintf(stderr, "headon eyes: --out: the folder '%s' does not exist\n", parent.c_str());
+        return 2;
+    }
+    if (std::filesystem::exists(out_path) && !std::filesystem::exists(out_path / "eyes.json") &&
+        !(std::filesystem::is_directory(out_path) && std::filesystem::is_empty(out_path))) {
+        std::fprintf(stderr, "headon eyes: --out: '%s' exists and is not an eye folder (no eyes.json): not replaced\n",
+                     out_dir->c_str());
+        return 2;
+    }
     if (!gpu) return 1;
     auto detector = landmarks::make_dlib_detector({.model_path = model.value_or("")});
     if (!detector) {

@@ -155,20 +155,20 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
             best_agreement = twice->agreement, best_pose = twice->camera_from_proxy, out.start_candidate = index;
         if (progress) {
             char details[96];
-            std::snprintf(details, sizeof(details), "body pose %zu: %.1f %% agree (best %.1f %%)", index,
-                          100 * twice->agreement, 100 * best_agreement);
+            std::snprintf(details, sizeof(details), "body pose %zu: %.1f %% agree, median %.2f mm (best %.1f %%)", index,
+                          100 * twice->agreement, twice->median_difference_mm, 100 * best_agreement);
             progress("start search", c + 1, candidates, details);
         }
     }
     auto refined = (*tracker)->align(first->depth_mm, best_pose);
     if (!refined) return refined.error();
     if (refined->agreement < params.min_agreement) {
-        char text[256];
+        char text[320];
         std::snprintf(text, sizeof(text),
                       "eye sequence does not match the proxy: at the best start (body pose %zu) only %.0f %% of the proxy's "
-                      "%zu drawn pixels with depth lie within %.0f mm of %s (at least %.0f %% needed)",
+                      "%zu drawn pixels with depth lie within %.0f mm of %s (median %.1f mm; at least %.0f %% needed)",
                       out.start_candidate, 100 * refined->agreement, refined->compared, 1000 * params.tracker.agreement_m,
-                      frame_name(*sequence, 0).c_str(), 100 * params.min_agreement);
+                      frame_name(*sequence, 0).c_str(), refined->median_difference_mm, 100 * params.min_agreement);
         return make_error(text);
     }
 

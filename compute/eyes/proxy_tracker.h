@@ -24,7 +24,10 @@ namespace headon::eyes {
 struct ProxyTrackerParams {
     depth::DepthParams depth{.bilateral_radius = 0};  // as odometry: smoothing shifts the geometry
     icp::IcpParams icp;
-    float agreement_m = 0.01f;  // a drawn proxy pixel "agrees" with the frame within this depth difference
+    // A drawn proxy pixel "agrees" with the frame within this depth difference: ~4σ of the sensor's
+    // depth noise at 0.8 m (1.2 mm), well under the few millimetres two people's shapes differ by
+    // (at 1 cm another actor's proxy still agreed on up to 87 % of its pixels).
+    float agreement_m = 0.005f;
 };
 
 struct ProxyAlignment {
