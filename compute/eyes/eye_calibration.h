@@ -42,8 +42,8 @@ struct EyeCalibrationParams {
     int start_candidates = 10;    // body poses tried as the first frame's start
     // The aligned proxy must agree with the frame's depth (fraction of its drawn pixels within
     // tracker.agreement_m) at least this much, else the recording is not of the proxy's person.
-    // Measured at 5 mm (docs/accuracy.md, "Eye calibration"): the actor's own proxy 99.6–99.7 %,
-    // another actor's 54–67 %; the bar sits between, clear of both.
+    // Measured at 5 mm (docs/accuracy.md, "Eye calibration"): the actor's own proxy 99.5–99.7 %,
+    // another actor's 49–71 %; the bar sits between, clear of both.
     double min_agreement = 0.9;
     int crop_width = 128;
 };

@@ -33,10 +33,10 @@ add_test(NAME e2e.eyes_setup_proxy
 add_test(NAME e2e.eyes_setup_other_proxy
          COMMAND ${HEADON_TOOL} reconstruct --sequence ${EYES_OUT}/other_body --background ${EYES_OUT}/background
                  --first 2 --last 2 --out ${EYES_OUT}/other_proxy.ply)
-# A copy of the eye sequence whose 6th colour frame is cut short (the header survives, so the
-# sequence opens and the frame fails when it is decoded, after 5 tracked frames).
+# A copy of the eye sequence whose 2nd colour frame is cut short (the header survives, so the
+# sequence opens and the frame fails when it is decoded, after the start search on the first).
 add_test(NAME e2e.eyes_setup_truncated
-         COMMAND ${CMAKE_COMMAND} -DSOURCE=${EYES_OUT}/eyes -DOUT=${EYES_OUT}/eyes_truncated -DFILE=color/000005.png
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${EYES_OUT}/eyes -DOUT=${EYES_OUT}/eyes_truncated -DFILE=color/000001.png
                  -DBYTES=2000 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/eyes_truncate_frame.cmake)
 set_tests_properties(e2e.eyes_setup_proxy e2e.eyes_setup_other_proxy e2e.eyes_setup_truncated PROPERTIES
                      FIXTURES_REQUIRED eyes_sequences FIXTURES_SETUP eyes_proxy)
@@ -58,7 +58,7 @@ headon_e2e(eyes_other_camera EXPECT_FAIL 1 EXPECT_OUTPUT "intrinsics/size differ
           --out ${EYES_OUT}/never_camera)
 headon_e2e(eyes_other_person EXPECT_FAIL 1 EXPECT_OUTPUT "eye sequence does not match the proxy"
   COMMAND ${HEADON_TOOL} eyes --sequence ${EYES_OUT}/eyes --proxy ${EYES_OUT}/other_proxy.ply --out ${EYES_OUT}/never_person)
-headon_e2e(eyes_truncated_frame EXPECT_FAIL 1 EXPECT_OUTPUT "color/000005.png': corrupt, truncated"
+headon_e2e(eyes_truncated_frame EXPECT_FAIL 1 EXPECT_OUTPUT "color/000001.png': corrupt, truncated"
   COMMAND ${HEADON_TOOL} eyes --sequence ${EYES_OUT}/eyes_truncated --proxy ${EYES_OUT}/proxy.ply --out ${EYES_OUT}/never_truncated)
 headon_e2e(eyes_groundtruth_without_body EXPECT_FAIL 2 EXPECT_OUTPUT "--groundtruth needs --body"
   COMMAND ${HEADON_TOOL} eyes --sequence ${EYES_OUT}/eyes --proxy ${EYES_OUT}/proxy.ply --out ${EYES_OUT}/never_gt --groundtruth)
