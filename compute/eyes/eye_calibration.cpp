@@ -83,9 +83,7 @@ Result<std::array<glm::dvec2, k_eye_landmarks>> eye_landmarks(landmarks::Landmar
     return eyes;
 }
 
-nlohmann::json summary(const std::vector<double>& v, const char* unit) {
-    return {{std::string("median_") + unit, median(v)}, {std::string("max_") + unit, v.empty() ? 0.0 : *std::max_element(v.begin(), v.end())}};
-}
+double max_of(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 
 }  // namespace
 
@@ -139,17 +137,17 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
     // The first frame: ICP from every k-th body pose, twice (keyframes lie up to ~10° apart), the
     // best agreement kept, then refined once more.
     const auto tracking_started = Clock::now();
-    auto first = load_frame(*sequence, 0);
-    if (!first) return first.error();
+    auto current = load_frame(*sequence, 0);  // the frame being worked on, frame 0 first
+    if (!current) return current.error();
     const size_t candidates = std::min(body_poses->size(), size_t(std::max(1, params.start_candidates)));
     double best_agreement = -1;
     glm::dmat4 best_pose(1.0);
     for (size_t c = 0; c < candidates; ++c) {
         const size_t index = c * body_poses->size() / candidates;
         const glm::dmat4 start = glm::inverse(io::to_matrix((*body_poses)[index]));  // proxy → body camera `index`
-        auto once = (*tracker)->align(first->depth_mm, start);
+        auto once = (*tracker)->align(current->depth_mm, start);
         if (!once) return once.error();
-        auto twice = (*tracker)->align(first->depth_mm, once->camera_from_proxy);
+        auto twice = (*tracker)->align(current->depth_mm, once->camera_from_proxy);
         if (!twice) return twice.error();
         if (twice->agreement > best_agreement)
             best_agreement = twice->agreement, best_pose = twice->camera_from_proxy, out.start_candidate = index;
@@ -160,7 +158,7 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
             progress("start search", c + 1, candidates, details);
         }
     }
-    auto refined = (*tracker)->align(first->depth_mm, best_pose);
+    auto refined = (*tracker)->align(current->depth_mm, best_pose);
     if (!refined) return refined.error();
     if (refined->agreement < params.min_agreement) {
         char text[320];
@@ -174,7 +172,7 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
 
     // The crop, from the first frame's eye landmarks on the proxy.
     const auto landmarks_started = Clock::now();
-    auto eye_points = eye_landmarks(detector, first->color, quoted(sequence->dir / sequence->frames[0].color_file));
+    auto eye_points = eye_landmarks(detector, current->color, quoted(sequence->dir / sequence->frames[0].color_file));
     if (!eye_points) return eye_points.error();
     auto drawn = (*tracker)->draw_depth(refined->camera_from_proxy);
     if (!drawn) return drawn.error();
@@ -202,11 +200,11 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
                 return make_error(text);
             }
             a = *aligned;
-            *first = std::move(*frame);
+            *current = std::move(*frame);
         }
         out.alignments.push_back(a);
         out.camera_from_proxy.push_back(a.camera_from_proxy);
-        crops[i] = crop_eyes(first->color, *camera, out.crop, a.camera_from_proxy);
+        crops[i] = crop_eyes(current->color, *camera, out.crop, a.camera_from_proxy);
         appearance[i] = appearance_vector(crops[i]);
         if (progress) {
             char details[64];
@@ -273,14 +271,10 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
                           {"closed_frames_correct", score.closed_correct},
                           {"gaze_scoring", "frames the truth labels as a fixation (gaze.class) or closed (gaze.closed); "
                                            "saccade frames are not scored; a scored frame left unlabelled counts as wrong"}};
-        out.evaluation.update({{"head_rotation_error", summary(errors.rotation_deg, "deg")},
-                               {"head_translation_error", summary(errors.translation_mm, "mm")}});
         out.evaluation["head_rotation_median_deg"] = median(errors.rotation_deg);
+        out.evaluation["head_rotation_max_deg"] = max_of(errors.rotation_deg);
         out.evaluation["head_translation_median_mm"] = median(errors.translation_mm);
-        out.evaluation["head_rotation_max_deg"] = out.evaluation["head_rotation_error"]["max_deg"];
-        out.evaluation["head_translation_max_mm"] = out.evaluation["head_translation_error"]["max_mm"];
-        out.evaluation.erase("head_rotation_error");
-        out.evaluation.erase("head_translation_error");
+        out.evaluation["head_translation_max_mm"] = max_of(errors.translation_mm);
     }
     out.seconds = {{"tracking", tracking_seconds}, {"landmarks", landmark_seconds}, {"gaze_classes", gaze_seconds},
                    {"textures", texture_seconds}, {"total", seconds_since(started)}};
