@@ -1,11 +1,13 @@
 // compute/eyes: the gaze segmentation on a synthetic appearance signal with known fixations and
 // blinks, the texture median, the gaze metric and the pose errors (no GPU).
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "compute/eyes/eye_crop.h"
 #include "compute/eyes/eye_textures.h"
 #include "compute/eyes/gaze_metrics.h"
 #include "compute/eyes/gaze_segmentation.h"
@@ -108,6 +110,48 @@ TEST(EyeGazeSegmentation, PiecewiseConstantSplitsAreExactOnCleanSteps) {
     weights[20] = 0.f;
     EXPECT_EQ(piecewise_constant_splits(frames, weights, 5), starts);
     EXPECT_THROW(piecewise_constant_splits(frames, std::vector<float>(frames.size(), 0.f), 2), std::invalid_argument);
+}
+
+TEST(EyeCrop, PlaneFacesTheCameraAndSamplesWhereItsPointsProject) {
+    // Eyes 64 mm apart at 0.8 m in front of an identity pose: landmarks on two rings of 6 points.
+    std::array<glm::dvec3, k_eye_landmarks> points{};
+    for (int i = 0; i < 12; ++i) {
+        const double cx = i < 6 ? -0.032 : 0.032, a = 2 * M_PI * (i % 6) / 6;
+        points[size_t(i)] = {cx + 0.012 * std::cos(a), 0.005 * std::sin(a), 0.8};
+    }
+    const glm::dmat4 pose(1.0);
+    auto g = make_crop_geometry(points, pose, 128);
+    ASSERT_TRUE(g);
+    EXPECT_NEAR(glm::length(g->center - glm::dvec3(0, 0, 0.8)), 0, 1e-12);
+    EXPECT_NEAR(glm::length(g->x_axis - glm::dvec3(1, 0, 0)), 0, 1e-12);  // toward the subject's left eye
+    EXPECT_NEAR(glm::length(g->y_axis - glm::dvec3(0, 1, 0)), 0, 1e-12);  // down the face
+    EXPECT_NEAR(g->pixel_m * g->width, k_crop_width_per_eye_distance * 0.064, 1e-12);
+    EXPECT_EQ(g->height, int(std::lround(k_crop_height_per_eye_distance * 0.064 / g->pixel_m)));
+    // An image whose red channel is x − 192 and green y (linear over the eyes): the crop reads back where each crop
+    // pixel's point projects (bilinear on a linear ramp is exact).
+    const Intrinsics k{570.3, 570.3, 320, 240, 640, 480};
+    Image<glm::u8vec3> image(640, 480);
+    for (int y = 0; y < 480; ++y)
+        for (int x = 0; x < 640; ++x) image.at(x, y) = glm::u8vec3(uint8_t(std::clamp(x - 192, 0, 255)), uint8_t(std::clamp(y, 0, 255)), 0);
+    const Image<glm::vec3> crop = crop_eyes(image, k, *g, pose);
+    ASSERT_EQ(crop.width, 128);
+    for (int j : {3, g->height / 2}) {
+        for (int i : {10, 64, 100}) {
+            const glm::dvec3 p = g->center + ((i + 0.5 - 64) * g->x_axis + (j + 0.5 - 0.5 * g->height) * g->y_axis) * g->pixel_m;
+            const double u = k.fx * p.x / p.z + k.cx - 0.5, v = k.fy * p.y / p.z + k.cy - 0.5;  // pixel-centre coordinates
+            EXPECT_NEAR(crop.at(i, j).x * 255.0, u - 192, 0.02) << i << "," << j;
+            EXPECT_NEAR(crop.at(i, j).y * 255.0, v, 0.02) << i << "," << j;
+        }
+    }
+    // Lifting the projections of the points back onto a flat depth image at 0.8 m gives the points.
+    std::array<glm::dvec2, k_eye_landmarks> pixels{};
+    for (size_t p = 0; p < points.size(); ++p)
+        pixels[p] = {k.fx * points[p].x / points[p].z + k.cx, k.fy * points[p].y / points[p].z + k.cy};
+    auto lifted = lift_points(pixels, Image<float>(640, 480, 0.8f), k, pose);
+    ASSERT_TRUE(lifted);
+    // To the float depth image's rounding of 0.8 m (1.2e-8 m).
+    for (size_t p = 0; p < points.size(); ++p) EXPECT_NEAR(glm::length((*lifted)[p] - points[p]), 0, 1e-7);
+    EXPECT_FALSE(lift_points(pixels, Image<float>(640, 480, 0.f), k, pose));  // no proxy under the eyes
 }
 
 TEST(EyeTextures, MedianIgnoresAMinorityOfOutliers) {
