@@ -26,6 +26,7 @@ void print_usage() {
         "  landmarks --image FILE [--truth PTS] | --faces DIR | --sequence DIR   68 face landmarks, NME\n"
         "  fit-face --sequence BODY --proxy MESH.ply   the face model fitted to the proxy (see `headon fit-face --help`)\n"
         "  segment --sequence DIR --proxy MESH.ply --background DIR --out MASKDIR   space-time foreground masks\n"
+        "  eyes --sequence EYES --proxy MESH.ply --out EYEDIR   head poses, gaze classes, eye textures (see `headon eyes --help`)\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (command == "landmarks") return headon::cli::run_landmarks(args);
     if (command == "fit-face") return headon::cli::run_fit_face(args);
     if (command == "segment") return headon::cli::run_segment(args);
+    if (command == "eyes") return headon::cli::run_eyes(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;
