@@ -60,7 +60,12 @@ Result<FaceFitResult> fit_face_model(gpu::Context& context, const face::FaceMode
     auto grid = build_proxy_grid(proxy.positions, params.grid_cell_m());
     if (!grid) return grid.error();
     problem.grid = std::move(*grid);
-    set_proxy_surface(problem, proxy.positions, proxy.normals, proxy.triangles);
+    for (size_t v = 0; v < proxy.positions.size(); ++v) {
+        problem.proxy_points.emplace_back(proxy.positions[v], 1.0f);
+        const glm::vec3 n = proxy.normals[v];
+        const float len = glm::length(n);
+        problem.proxy_normals.emplace_back(len > 0 ? n / len : glm::vec3(0.0f), 0.0f);
+    }
     problem.constraint_vertices = fit_dense_vertices(model, params);
     problem.dense_count = uint32_t(problem.constraint_vertices.size());
 

@@ -63,21 +63,14 @@ FitScene make_fit_scene(const face::FaceModel& model, uint32_t seed) {
     const std::vector<glm::dvec3> true_normals = face::reference::vertex_normals(model, true_positions);
     const glm::dmat4 true_pose = scene.true_pose = glm::translate(glm::dmat4(1.0), glm::dvec3(0.02, -0.04, 0.8)) *
                                  glm::rotate(glm::dmat4(1.0), glm::radians(12.0), glm::normalize(glm::dvec3(0.3, 1, 0.1)));
-    std::vector<glm::vec3> proxy_points, proxy_normals;
-    std::vector<int64_t> proxy_index(model.model_vertex_count, -1);
+    std::vector<glm::vec3> proxy_points;
     for (const char* region : {"face", "head_and_neck"})
         for (uint32_t v : range_vertices(model, region)) {
-            proxy_index[v] = int64_t(proxy_points.size());
-            proxy_points.emplace_back(glm::dvec3(true_pose * glm::dvec4(true_positions[v], 1.0)));
-            proxy_normals.emplace_back(glm::dmat3(true_pose) * true_normals[v]);
+            const glm::dvec3 p(true_pose * glm::dvec4(true_positions[v], 1.0));
+            proxy_points.emplace_back(p);
+            problem.proxy_points.emplace_back(glm::vec3(p), 1.0f);
+            problem.proxy_normals.emplace_back(glm::vec3(glm::dmat3(true_pose) * true_normals[v]), 0.0f);
         }
-    std::vector<glm::uvec3> proxy_triangles;
-    for (const glm::uvec3& t : model.triangles) {
-        glm::ivec3 c;
-        for (int k = 0; k < 3; ++k) c[k] = int(proxy_index[model.source_vertex[t[k]]]);
-        if (c.x >= 0 && c.y >= 0 && c.z >= 0) proxy_triangles.emplace_back(c);
-    }
-    set_proxy_surface(problem, proxy_points, proxy_normals, proxy_triangles);
     const FitStage stage = scene.stage = {.max_distance_m = 0.01f, .max_normal_angle_deg = 45};
     auto grid = build_proxy_grid(proxy_points, stage.max_distance_m);
     if (!grid) {
@@ -170,13 +163,9 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
     std::vector<reference::Constraint> landmark_d;
     for (const auto& l : landmark_constraints(problem, 20.0f)) landmark_d.push_back(to_double(l));
     const glm::dmat4 pose_f(initial.candidate_pose);
-    std::vector<glm::uvec3> triangles_d;
-    for (const glm::uvec4& t : problem.proxy_triangles) triangles_d.emplace_back(t);
-    const reference::ProxySurface surface{points_d, normals_d, triangles_d, problem.adjacency.ranges,
-                                          problem.adjacency.triangles};
     const std::vector<reference::Constraint> cpu_constraints = reference::closest_points(
-        pose_f, gpu_positions, gpu_normals, problem.constraint_vertices, problem.dense_count, landmark_d, surface,
-        {push.max_distance_m, push.min_normal_cos, push.point_weight, push.plane_weight, push.robust_scale_m});
+        pose_f, gpu_positions, gpu_normals, problem.constraint_vertices, problem.dense_count, landmark_d, points_d,
+        normals_d, {push.max_distance_m, push.min_normal_cos, push.point_weight, push.plane_weight, push.robust_scale_m});
     ErrorStats closest;
     size_t kept = 0, disagreements = 0;
     for (uint32_t i = 0; i < problem.dense_count; ++i) {

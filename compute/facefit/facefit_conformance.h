@@ -3,9 +3,8 @@
 // model at a seeded random identity and expression, posed, is the "proxy" (its head's vertices and
 // normals); the fit starts from the mean face 2° and 5 mm away. One iteration runs on the GPU and each
 // pass is compared with the reference fed the GPU's own inputs, so every check isolates one kernel:
-//   facefit.closest_points   the chosen proxy point (nearest vertex, then the nearest point of its
-//                            triangles) against brute force: max |Δ distance| (m); a pruned/kept
-//                            disagreement counts as infinite
+//   facefit.closest_points   the chosen proxy point against brute force: max |Δ distance| (m); a
+//                            pruned/kept disagreement counts as infinite
 //   facefit.jacobian         rows [J | r] against the double rows: max |Δ| relative to the row's max
 //   facefit.normal_equations JᵀJ, Jᵀr, rᵀr against the double sum: max |ΔG_ij| / √(G_ii G_jj)
 //   facefit.solve            the LM step: the new candidate pose and coefficients against the double

@@ -37,26 +37,9 @@ FitProblemBuffers upload_fit_problem(graph::FrameGraph& graph, const FitProblem&
     b.cell_vertices = gpu_run::upload(graph, "facefit.cell_vertices", problem.grid.cell_vertices);
     b.proxy_points = gpu_run::upload(graph, "facefit.proxy_points", problem.proxy_points);
     b.proxy_normals = gpu_run::upload(graph, "facefit.proxy_normals", problem.proxy_normals);
-    b.proxy_triangles = gpu_run::upload(graph, "facefit.proxy_triangles", problem.proxy_triangles);
-    b.triangle_ranges = gpu_run::upload(graph, "facefit.triangle_ranges", problem.adjacency.ranges);
-    b.vertex_triangles = gpu_run::upload(graph, "facefit.vertex_triangles", problem.adjacency.triangles);
     b.dense_count = problem.dense_count;
     b.landmark_count = problem.landmark_count();
     return b;
-}
-
-void set_proxy_surface(FitProblem& problem, std::span<const glm::vec3> points, std::span<const glm::vec3> normals,
-                       std::span<const glm::uvec3> triangles) {
-    problem.proxy_points.clear();
-    problem.proxy_normals.clear();
-    problem.proxy_triangles.clear();
-    for (size_t v = 0; v < points.size(); ++v) {
-        problem.proxy_points.emplace_back(points[v], 1.0f);
-        const float len = v < normals.size() ? glm::length(normals[v]) : 0.0f;
-        problem.proxy_normals.emplace_back(len > 0 ? normals[v] / len : glm::vec3(0.0f), 0.0f);
-    }
-    for (const glm::uvec3& t : triangles) problem.proxy_triangles.emplace_back(t, 0u);
-    problem.adjacency = build_proxy_adjacency(uint32_t(points.size()), triangles);
 }
 
 std::vector<shader::FitConstraint> landmark_constraints(const FitProblem& problem, float landmark_weight_per_mm2) {
@@ -99,10 +82,10 @@ BufferHandle add_closest_points(graph::FrameGraph& graph, const FitProblemBuffer
                                 const face::FaceMesh& mesh, BufferHandle landmarks,
                                 const shader::ClosestPointPush& push, const std::string& suffix) {
     const gpu::ComputePipeline* pipeline =
-        graph.compute_pipeline(storage_buffers_pipeline("facefit/closest_points", 14, sizeof(push)));
+        graph.compute_pipeline(storage_buffers_pipeline("facefit/closest_points", 11, sizeof(push)));
     struct Data {
         BufferHandle state, positions, normals, vertices, grid, cell_start, cell_vertices, points, point_normals,
-            landmarks, triangles, ranges, adjacent, out;
+            landmarks, out;
     };
     const uint32_t count = problem.dense_count + problem.landmark_count;
     return graph
@@ -119,16 +102,13 @@ BufferHandle add_closest_points(graph::FrameGraph& graph, const FitProblemBuffer
                 d.points = b.read(problem.proxy_points);
                 d.point_normals = b.read(problem.proxy_normals);
                 d.landmarks = b.read(landmarks);
-                d.triangles = b.read(problem.proxy_triangles);
-                d.ranges = b.read(problem.triangle_ranges);
-                d.adjacent = b.read(problem.vertex_triangles);
                 d.out = b.write(b.create_buffer(
                     {.size = VkDeviceSize(count) * sizeof(shader::FitConstraint), .name = "facefit.constraints"}));
             },
             [pipeline, push, count](const Data& d, PassContext& ctx) {
                 ctx.dispatch(pipeline,
                              {d.state, d.positions, d.normals, d.vertices, d.grid, d.cell_start, d.cell_vertices,
-                              d.points, d.point_normals, d.landmarks, d.triangles, d.ranges, d.adjacent, d.out},
+                              d.points, d.point_normals, d.landmarks, d.out},
                              push, groups_for(count));
             })
         .out;

@@ -14,7 +14,6 @@
 // This is the reduce + solve shape of compute/icp's Gauss–Newton with 166 unknowns instead of 6; the
 // CPU reference of one iteration is facefit_reference.h. Layouts: glsl/common/facefit_interface.h.
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -32,8 +31,6 @@ struct FitProblem {
     ProxyGrid grid;
     std::vector<glm::vec4> proxy_points;   // xyz, proxy space
     std::vector<glm::vec4> proxy_normals;  // unit xyz
-    std::vector<glm::uvec4> proxy_triangles;  // a, b, c, 0
-    ProxyAdjacency adjacency;                 // of proxy_triangles
     std::vector<uint32_t> constraint_vertices;
     uint32_t dense_count = 0;
     std::vector<glm::vec3> landmark_targets;  // proxy space, one per landmark constraint
@@ -45,14 +42,9 @@ struct FitProblem {
 
 struct FitProblemBuffers {
     graph::BufferHandle constraint_vertices, grid, cell_start, cell_vertices, proxy_points, proxy_normals;
-    graph::BufferHandle proxy_triangles, triangle_ranges, vertex_triangles;
     uint32_t dense_count = 0, landmark_count = 0;
 };
 FitProblemBuffers upload_fit_problem(graph::FrameGraph& graph, const FitProblem& problem);
-
-// Sets the proxy's points, normals, triangles and their adjacency (the grid is built separately).
-void set_proxy_surface(FitProblem& problem, std::span<const glm::vec3> points, std::span<const glm::vec3> normals,
-                       std::span<const glm::uvec3> triangles);
 
 // The landmark constraints of one stage (FitConstraint per landmark, point-to-point only).
 std::vector<shader::FitConstraint> landmark_constraints(const FitProblem& problem, float landmark_weight_per_mm2);

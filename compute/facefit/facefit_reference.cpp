@@ -6,8 +6,6 @@
 
 #include <opencv2/core.hpp>
 
-#include "compute/facefit/proxy_grid.h"
-
 namespace headon::facefit::reference {
 
 namespace {
@@ -41,9 +39,8 @@ glm::dmat3 rodrigues(const glm::dvec3& w) {
 std::vector<Constraint> closest_points(const glm::dmat4& pose, std::span<const glm::dvec3> positions,
                                        std::span<const glm::dvec3> normals,
                                        std::span<const uint32_t> constraint_vertices, uint32_t dense_count,
-                                       std::span<const Constraint> landmarks, const ProxySurface& proxy,
-                                       const ClosestPointRule& rule) {
-    const std::span<const glm::dvec3> proxy_points = proxy.points;
+                                       std::span<const Constraint> landmarks, std::span<const glm::dvec3> proxy_points,
+                                       std::span<const glm::dvec3> proxy_normals, const ClosestPointRule& rule) {
     std::vector<Constraint> out;
     out.reserve(dense_count + landmarks.size());
     const glm::dmat3 R(pose);
@@ -62,27 +59,12 @@ std::vector<Constraint> closest_points(const glm::dmat4& pose, std::span<const g
             }
         }
         Constraint c{.target = p, .normal = n};
-        if (best_vertex == std::numeric_limits<size_t>::max()) {
-            out.push_back(c);
-            continue;
-        }
-        glm::dvec3 q = proxy_points[best_vertex], nq = proxy.normals[best_vertex];
-        const glm::uvec2 range = proxy.ranges[best_vertex];
-        for (uint32_t k = range.x; k < range.x + range.y; ++k) {
-            const glm::uvec3 t = proxy.triangles[proxy.adjacent[k]];
-            glm::dvec3 w;
-            const glm::dvec3 on = closest_on_triangle(p, proxy_points[t.x], proxy_points[t.y], proxy_points[t.z], w);
-            const double d2 = glm::dot(on - p, on - p);
-            if (d2 < best) {
-                best = d2;
-                q = on;
-                nq = glm::normalize(w.x * proxy.normals[t.x] + w.y * proxy.normals[t.y] + w.z * proxy.normals[t.z]);
-            }
-        }
-        if (glm::dot(nq, n) >= rule.min_normal_cos) {
+        if (best_vertex != std::numeric_limits<size_t>::max() &&
+            glm::dot(proxy_normals[best_vertex], n) >= rule.min_normal_cos) {
             const double s = rule.robust_scale_m;
             const double robust = s > 0 ? 1.0 / (1.0 + best / (s * s)) : 1.0;
-            c = {q, rule.point_weight * robust, nq, rule.plane_weight * robust};
+            c = {proxy_points[best_vertex], rule.point_weight * robust, proxy_normals[best_vertex],
+                 rule.plane_weight * robust};
         }
         out.push_back(c);
     }

@@ -28,22 +28,13 @@ struct ClosestPointRule {
     double robust_scale_m = 0;                  // Cauchy weight 1 / (1 + (d / scale)²); 0: off
 };
 
-// Dense constraints for constraint_vertices[0 … dense_count) — the nearest proxy vertex by brute
-// force, then the nearest point of the triangles around it — then `landmarks` copied. positions and
+// Dense constraints for constraint_vertices[0 … dense_count), then `landmarks` copied. positions and
 // normals are the model's render vertices in model space; the proxy is in proxy space.
-// The proxy as the kernel sees it: points, unit normals, triangles and which touch each vertex.
-struct ProxySurface {
-    std::span<const glm::dvec3> points, normals;
-    std::span<const glm::uvec3> triangles;
-    std::span<const glm::uvec2> ranges;  // ProxyAdjacency
-    std::span<const uint32_t> adjacent;
-};
-
 std::vector<Constraint> closest_points(const glm::dmat4& pose, std::span<const glm::dvec3> positions,
                                        std::span<const glm::dvec3> normals,
                                        std::span<const uint32_t> constraint_vertices, uint32_t dense_count,
-                                       std::span<const Constraint> landmarks, const ProxySurface& proxy,
-                                       const ClosestPointRule& rule);
+                                       std::span<const Constraint> landmarks, std::span<const glm::dvec3> proxy_points,
+                                       std::span<const glm::dvec3> proxy_normals, const ClosestPointRule& rule);
 
 // HEADON_FIT_ROWS_PER_CONSTRAINT rows of HEADON_FIT_COLUMNS values per constraint.
 std::vector<double> jacobian_rows(const face::FaceModel& model, const glm::dmat4& pose,

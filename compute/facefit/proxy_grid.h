@@ -21,20 +21,6 @@ struct ProxyGrid {
     uint32_t cell_count() const { return info.size_x * info.size_y * info.size_z; }
 };
 
-// Which triangles touch each vertex, as CSR (vertex v's are triangles[ranges[v].x … + ranges[v].y)),
-// for the closest point on the triangles around the nearest vertex.
-struct ProxyAdjacency {
-    std::vector<glm::uvec2> ranges;
-    std::vector<uint32_t> triangles;
-};
-ProxyAdjacency build_proxy_adjacency(uint32_t vertex_count, std::span<const glm::uvec3> triangles);
-
-// The nearest point of triangle (a, b, c) to p and its barycentric weights (Voronoi regions of the
-// corners, edges and face; Ericson, Real-Time Collision Detection §5.1.5). Double precision: the
-// reference of glsl/facefit/closest_points.comp's float version.
-glm::dvec3 closest_on_triangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
-                               glm::dvec3& weights);
-
 // Cells of `cell_m` (≥ the largest search distance, so that the 27 cells around a point hold every
 // vertex within reach) over the bounding box of `points`, one cell of margin on every side.
 // Errors: no points, a cell size that is not positive, or a grid of more than `max_cells` cells.

@@ -1,15 +1,13 @@
 #version 460
 // Correspondences of the face fit: every dense constraint's model vertex, posed by the candidate
-// pose, finds its closest proxy vertex in the 27 grid cells around it, then the closest point of
-// the triangles around that vertex; the match is pruned when it
+// pose, finds its closest proxy vertex in the 27 grid cells around it; the match is pruned when it
 // lies farther than max_distance_m or when the proxy's normal turns away from the model's, and
 // weighted down with its distance (robust_scale_m). The
 // landmark constraints that follow copy their lifted targets. CPU reference:
 // facefit::reference::closest_points (compute/facefit/facefit_reference.h).
 //
 // The cell size is at least max_distance_m (ProxyGrid::build), so the 27 cells hold every vertex
-// within reach: the nearest vertex is exact; the nearest surface point is sought on its triangles
-// only (it can lie on a triangle of another vertex, rarely, and then a little farther is taken).
+// within reach: the result is the exact nearest vertex, not an approximation of it.
 #include "common/facefit_interface.h"
 
 layout(local_size_x = HEADON_FIT_WORKGROUP, local_size_y = 1, local_size_z = 1) in;
@@ -24,47 +22,8 @@ layout(std430, binding = 6) readonly buffer CellVertices { uint cell_vertices[];
 layout(std430, binding = 7) readonly buffer ProxyPoints { vec4 proxy_points[]; };   // xyz, w unused
 layout(std430, binding = 8) readonly buffer ProxyNormals { vec4 proxy_normals[]; }; // unit xyz
 layout(std430, binding = 9) readonly buffer Landmarks { FitConstraint landmarks[]; };
-layout(std430, binding = 10) readonly buffer ProxyTriangles { uvec4 proxy_triangles[]; };  // a, b, c, 0
-layout(std430, binding = 11) readonly buffer VertexTriangleRanges { uvec2 vertex_triangle_ranges[]; };  // first, count
-layout(std430, binding = 12) readonly buffer VertexTriangles { uint vertex_triangles[]; };
-layout(std430, binding = 13) writeonly buffer Constraints { FitConstraint constraints[]; };
+layout(std430, binding = 10) writeonly buffer Constraints { FitConstraint constraints[]; };
 layout(push_constant) uniform PushBlock { ClosestPointPush pc; };
-
-// The point of triangle (a, b, c) nearest p and its barycentric weights (by the Voronoi regions of
-// the corners, edges and face; Ericson, Real-Time Collision Detection, §5.1.5).
-vec3 closest_on_triangle(vec3 p, vec3 a, vec3 b, vec3 c, out vec3 weights) {
-    const vec3 ab = b - a, ac = c - a, ap = p - a;
-    const float d1 = dot(ab, ap), d2 = dot(ac, ap);
-    if (d1 <= 0.0 && d2 <= 0.0) { weights = vec3(1, 0, 0); return a; }
-    const vec3 bp = p - b;
-    const float d3 = dot(ab, bp), d4 = dot(ac, bp);
-    if (d3 >= 0.0 && d4 <= d3) { weights = vec3(0, 1, 0); return b; }
-    const float vc = d1 * d4 - d3 * d2;
-    if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) {
-        const float v = d1 / (d1 - d3);
-        weights = vec3(1.0 - v, v, 0.0);
-        return a + v * ab;
-    }
-    const vec3 cp = p - c;
-    const float d5 = dot(ab, cp), d6 = dot(ac, cp);
-    if (d6 >= 0.0 && d5 <= d6) { weights = vec3(0, 0, 1); return c; }
-    const float vb = d5 * d2 - d1 * d6;
-    if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) {
-        const float w = d2 / (d2 - d6);
-        weights = vec3(1.0 - w, 0.0, w);
-        return a + w * ac;
-    }
-    const float va = d3 * d6 - d5 * d4;
-    if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0) {
-        const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-        weights = vec3(0.0, 1.0 - w, w);
-        return b + w * (c - b);
-    }
-    const float denominator = 1.0 / (va + vb + vc);
-    const float v = vb * denominator, w = vc * denominator;
-    weights = vec3(1.0 - v - w, v, w);
-    return a + ab * v + ac * w;
-}
 
 void main() {
     const uint id = gl_GlobalInvocationID.x;
@@ -105,28 +64,11 @@ void main() {
     c.target = vec4(p, 0.0);
     c.normal = vec4(n, 0.0);
     if (best_vertex != 0xffffffffu) {
-        // From the nearest vertex to the nearest point of the triangles around it, with the normal
-        // interpolated there: matching vertices would snap the face onto the proxy's vertex grid.
-        vec3 q = proxy_points[best_vertex].xyz;
-        vec3 nq = proxy_normals[best_vertex].xyz;
-        const uvec2 range = vertex_triangle_ranges[best_vertex];
-        for (uint k = range.x; k < range.x + range.y; ++k) {
-            const uvec4 t = proxy_triangles[vertex_triangles[k]];
-            vec3 weights;
-            const vec3 on = closest_on_triangle(p, proxy_points[t.x].xyz, proxy_points[t.y].xyz,
-                                                proxy_points[t.z].xyz, weights);
-            const vec3 d = on - p;
-            if (dot(d, d) < best) {
-                best = dot(d, d);
-                q = on;
-                nq = normalize(weights.x * proxy_normals[t.x].xyz + weights.y * proxy_normals[t.y].xyz +
-                               weights.z * proxy_normals[t.z].xyz);
-            }
-        }
+        const vec3 nq = proxy_normals[best_vertex].xyz;
         if (dot(nq, n) >= pc.min_normal_cos) {
             // A Cauchy weight: matches farther off (hair, clothing, the proxy's holes) count less.
             const float robust = pc.robust_scale_m > 0.0 ? 1.0 / (1.0 + best / (pc.robust_scale_m * pc.robust_scale_m)) : 1.0;
-            c.target = vec4(q, pc.point_weight * robust);
+            c.target = vec4(proxy_points[best_vertex].xyz, pc.point_weight * robust);
             c.normal = vec4(nq, pc.plane_weight * robust);
         }
     }
