@@ -90,12 +90,15 @@ Result<FaceFitResult> fit_face_model(gpu::Context& context, const face::FaceMode
     shader::FaceFitState initial{};
     initial.candidate_pose = glm::mat4(result.initial_model_to_proxy);
     initial.accepted_pose = initial.candidate_pose;
-    const std::vector<float> identity(input.initial_identity.begin(), input.initial_identity.end());
-    const std::vector<float> expression(input.initial_expression.begin(), input.initial_expression.end());
+    const std::vector<float> identity(input.initial_identity.begin(),
+                                      input.initial_identity.begin() +
+                                          long(std::min<size_t>(input.initial_identity.size(), model.identity_count)));
+    const std::vector<float> expression(input.initial_expression.begin(),
+                                        input.initial_expression.begin() +
+                                            long(std::min<size_t>(input.initial_expression.size(), model.expression_count)));
     const std::vector<float> coefficients = face::pack_coefficients(model, identity, expression);
 
     shader::FaceFitState state{};
-    std::vector<float> fitted;
     std::vector<shader::FitConstraint> constraints;
     graph::TransientPool pool(context);
     graph::FrameGraph graph(&context, &pool);

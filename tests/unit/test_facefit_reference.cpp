@@ -23,6 +23,18 @@ glm::dmat3 rodrigues(const glm::dvec3& w) {
     return glm::dmat3(glm::rotate(glm::dmat4(1.0), theta, w / theta));
 }
 
+// The model at coefficients c, evaluated at `vertices` only (the rest left at 0): what the rows read.
+std::vector<glm::dvec3> positions_at(const face::FaceModel& model, const std::vector<double>& c,
+                                     const std::vector<uint32_t>& vertices) {
+    std::vector<glm::dvec3> out(model.vertex_count(), glm::dvec3(0.0));
+    for (uint32_t v : vertices) {
+        glm::dvec3 p(model.neutral[v]);
+        for (uint32_t t = 0; t < model.target_count(); ++t) p += c[t] * model.delta(t, v);
+        out[v] = p;
+    }
+    return out;
+}
+
 // The residuals of the rows for parameters x = (ω, τ, coefficients), the constraints held fixed.
 std::vector<double> residuals(const face::FaceModel& model, const glm::dmat4& pose, const std::vector<double>& x,
                               const std::vector<uint32_t>& vertices,
@@ -31,7 +43,7 @@ std::vector<double> residuals(const face::FaceModel& model, const glm::dmat4& po
     glm::dmat4 moved(R);
     moved[3] = glm::dvec4(glm::dvec3(pose[3]) + glm::dvec3(x[3], x[4], x[5]), 1.0);
     const std::vector<double> c(x.begin() + 6, x.end());
-    const std::vector<glm::dvec3> positions = face::reference::evaluate(model, c);
+    const std::vector<glm::dvec3> positions = positions_at(model, c, vertices);
     const std::vector<double> rows = reference::jacobian_rows(model, moved, positions, vertices, constraints);
     std::vector<double> r;
     for (size_t i = HEADON_FIT_RESIDUAL_COLUMN; i < rows.size(); i += HEADON_FIT_COLUMNS) r.push_back(rows[i]);
@@ -51,8 +63,11 @@ TEST(FaceFitReference, JacobianRowsAreTheResidualsDerivatives) {
     for (uint32_t t = 0; t < model.target_count(); ++t) x[6 + t] = t < model.identity_count ? u(rng) : 0.5 + 0.3 * u(rng);
     // A few constraints with both weights, targets a few millimetres off their vertices.
     const std::vector<uint32_t> vertices = {10, 2000, 5000, model.landmarks.multi_pie_68[30]};
+    // The full evaluation once, so the sparse one the differences use is checked against it.
     const std::vector<glm::dvec3> positions =
         face::reference::evaluate(model, std::vector<double>(x.begin() + 6, x.end()));
+    const std::vector<glm::dvec3> sparse = positions_at(model, std::vector<double>(x.begin() + 6, x.end()), vertices);
+    for (uint32_t v : vertices) EXPECT_LT(glm::length(positions[v] - sparse[v]), 1e-12);
     std::vector<reference::Constraint> constraints;
     for (uint32_t v : vertices) {
         const glm::dvec3 p(pose * glm::dvec4(positions[v], 1.0));
