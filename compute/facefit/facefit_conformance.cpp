@@ -113,7 +113,7 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
     initial.accepted_pose = initial.candidate_pose;
     const std::vector<float> start_coefficients = face::pack_coefficients(model, {}, {});
     FaceFitParams params;
-    shader::FitSolvePush solve = solve_push(model, params, true);
+    shader::FitSolvePush solve = solve_push(model, params, stage, true);
 
     std::vector<glm::vec4> positions, normals;
     std::vector<shader::FitConstraint> constraints;

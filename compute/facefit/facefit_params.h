@@ -15,15 +15,23 @@ struct FitStage {
     float plane_weight = 1.0f;       // per dense constraint, per mm² (point-to-plane)
     float landmark_weight = 20.0f;   // per landmark, per mm² (point-to-point to its lifted position)
     float robust_scale_m = 0.002f;   // dense matches at distance d weigh 1 / (1 + (d / scale)²)
+    float prior_scale = 1.0f;        // the regulariser's weights × this during the stage
 };
 
 struct FaceFitParams {
-    // Coarse: landmarks and far-reaching correspondences; fine: tight pruning once the face is on the proxy.
+    // Coarse to fine: far-reaching correspondences and the landmarks first, tight pruning once the face
+    // is on the proxy; and in the prior as in the correspondences: the first stage holds the identity close
+    // to the mean (prior × 100) while the pose and the broad shape settle, so the face is not bent
+    // into a local minimum before it sits on the proxy; the prior then relaxes to its statistical
+    // weight. Chosen on actors 1–5 (docs/accuracy.md, "Face fit"): mean 2.68 → 1.85 mm; unseen 7, 8: 1.55, 1.59.
     // The lifted landmarks place the rigid start and steer the coarse stage only: dlib's points sit
     // 3–5 mm from the model's landmark vertices in 3-D (its annotation convention, not noise), so a
-    // landmark term that stays on pulls the face off the proxy (docs/accuracy.md, "Face fit").
+    // landmark term that stays on pulls the face off the proxy.
     std::vector<FitStage> stages = {
-        {.iterations = 8, .max_distance_m = 0.02f, .max_normal_angle_deg = 60, .landmark_weight = 0.5f},
+        {.iterations = 12, .max_distance_m = 0.02f, .max_normal_angle_deg = 60, .landmark_weight = 0.5f,
+         .prior_scale = 100.0f},
+        {.iterations = 8, .max_distance_m = 0.01f, .max_normal_angle_deg = 50, .landmark_weight = 0.0f,
+         .prior_scale = 10.0f},
         {.iterations = 10, .max_distance_m = 0.006f, .max_normal_angle_deg = 45, .landmark_weight = 0.0f},
     };
     // The statistical prior: identity ~ N(0, 1) and expressions near 0, E_reg = w_id Σα² + w_ex Σδ².

@@ -67,12 +67,13 @@ shader::ClosestPointPush closest_point_push(const FitProblem& problem, const Fit
     return push;
 }
 
-shader::FitSolvePush solve_push(const face::FaceModel& model, const FaceFitParams& params, bool first_iteration) {
+shader::FitSolvePush solve_push(const face::FaceModel& model, const FaceFitParams& params, const FitStage& stage,
+                                bool first_iteration) {
     shader::FitSolvePush push{};
     push.identity_count = model.identity_count;
     push.expression_count = model.expression_count;
-    push.identity_weight = params.identity_weight;
-    push.expression_weight = params.expression_weight;
+    push.identity_weight = params.identity_weight * stage.prior_scale;
+    push.expression_weight = params.expression_weight * stage.prior_scale;
     push.first_iteration = first_iteration ? 1u : 0u;
     push.lambda_initial = params.lambda_initial;
     return push;
@@ -243,7 +244,7 @@ void add_face_fit(graph::FrameGraph& graph, const face::FaceModel& model, const 
             const BufferHandle jacobian =
                 add_jacobian_rows(graph, model_buffers, problem_buffers, buffers.state, mesh.positions, constraints, suffix);
             const BufferHandle gram = add_normal_equations(graph, jacobian, rows, suffix);
-            shader::FitSolvePush push = solve_push(model, params, i == 0);
+            shader::FitSolvePush push = solve_push(model, params, stage, i == 0);
             push.last_iteration = i == stage.iterations ? 1u : 0u;
             add_lm_solve(graph, buffers, gram, push, suffix);
         }

@@ -51,7 +51,8 @@ std::vector<shader::FitConstraint> landmark_constraints(const FitProblem& proble
 
 // The push constants a stage gives the closest-point and solve passes.
 shader::ClosestPointPush closest_point_push(const FitProblem& problem, const FitStage& stage);
-shader::FitSolvePush solve_push(const face::FaceModel& model, const FaceFitParams& params, bool first_iteration);
+shader::FitSolvePush solve_push(const face::FaceModel& model, const FaceFitParams& params, const FitStage& stage,
+                                bool first_iteration);
 
 // Weights per mm² in the parameters, per m² in the kernels (residuals are in metres).
 constexpr float k_per_mm2 = 1e6f;

@@ -3,14 +3,14 @@
 # ground truth, and bad input. Included from e2e.cmake.
 set_tests_properties(e2e.reconstruct_synth PROPERTIES FIXTURES_SETUP tsdf_proxy)
 
-# Regression guard, not the issue's bar (≤ 2 mm, not reached yet): the measured figures (2.57 mm
-# mean over the narrow face area, 1.19 px landmark reprojection, 51 landmarks lifted) plus 20 %.
+# The issue's bars (face ≤ 2 mm mean over the narrow face area, landmarks ≤ 2 px in the frontal frame;
+# measured 1.77 mm and 0.59 px, 51 landmarks lifted, 17 accepted LM steps).
 headon_e2e(fit_face_synth
   COMMAND ${HEADON_TOOL} fit-face --sequence ${TSDF_SYNTH}/body --proxy ${TSDF_SYNTH}/mesh.ply
           --face-model ${E2E_OUT}/face_model.glb --groundtruth --json ${TSDF_SYNTH}/fit_face.json
           --picture ${TSDF_SYNTH}/fit_face.png
   JSON ${TSDF_SYNTH}/fit_face.json
-  CHECKS "landmarks_lifted>=45;face_fit_mean_mm<=3.1;landmark_reproj_px<=1.45;failed_solves<=0;accepted_steps>=5")
+  CHECKS "landmarks_lifted>=45;face_fit_mean_mm<=2;landmark_reproj_px<=2;failed_solves<=0;accepted_steps>=5")
 set_tests_properties(e2e.fit_face_synth PROPERTIES FIXTURES_REQUIRED "tsdf_proxy;face_model")
 
 # A body sequence with no face (the empty scene, whose timestamps match the proxy's poses).

@@ -55,9 +55,9 @@ TEST_F(FaceFitKernels, FitRecoversAKnownFace) {
         // vertices and a strong point-to-point pull to the nearest one snaps the face onto its
         // neighbours (the defaults give 1.3 mm here; docs/accuracy.md, "Face fit").
         facefit::FaceFitParams params;
-        for (facefit::FitStage& stage : params.stages) stage.point_weight = 0.1f, stage.robust_scale_m = 0.0f;
-        params.stages[0].landmark_weight = 20.0f;
-        params.stages[1].landmark_weight = 5.0f;
+        for (facefit::FitStage& stage : params.stages)
+            stage.point_weight = 0.1f, stage.robust_scale_m = 0.0f, stage.landmark_weight = 5.0f;
+        params.stages.front().landmark_weight = 20.0f;
         facefit::add_face_fit(g, model, buffers, scene.problem, problem, solve, params);
         g.add_readback("readback.state", solve.state, [&](const std::byte* data, size_t size) {
             ASSERT_EQ(size, sizeof(state));
