@@ -35,8 +35,8 @@ set_tests_properties(e2e.fit_face_other_sequence PROPERTIES FIXTURES_REQUIRED ts
 
 # Real data: the five Biwi frames' proxy (e2e.reconstruct_biwi), fitted and pictured. No shape ground
 # truth exists for it; the checks are that the landmarks land on the proxy and the fit keeps most of
-# the face on it (measured: 50 lifted, 1,305 of 2,406 dense constraints kept, before the colour
-# camera was placed by depth_to_color — unknown for Biwi, so it is taken as the depth camera).
+# the face on it (measured: 50 lifted, 1,026 of 2,406 dense constraints kept; Biwi's depth_to_color is
+# unknown, so the colour camera is taken as the depth camera and the landmarks land ~8 mm off).
 set_tests_properties(e2e.reconstruct_biwi PROPERTIES FIXTURES_SETUP biwi_mesh)
 headon_e2e(fit_face_biwi
   COMMAND ${HEADON_TOOL} fit-face --sequence ${E2E_OUT}/biwi_sequence --proxy ${E2E_OUT}/biwi_mesh.ply
