@@ -23,6 +23,7 @@
 #include "engine/io/image_write.h"
 #include "engine/io/mesh_file.h"
 #include "engine/io/sequence.h"
+#include "engine/io/sequence_json.h"
 #include "engine/io/tum_trajectory.h"
 #include "engine/util/quoted.h"
 
@@ -43,12 +44,6 @@ void print_fit_face_help() {
         "  --json FILE         the fit (pose, coefficients), its statistics and, with --groundtruth, its errors\n"
         "  --picture FILE.png  the fitted face over the frontal frame, landmarks detected (green) and fitted (red)\n"
         "  --device D --validation");
-}
-
-nlohmann::json matrix_rows(const glm::dmat4& m) {
-    nlohmann::json rows = nlohmann::json::array();
-    for (int r = 0; r < 4; ++r) rows.push_back({m[0][r], m[1][r], m[2][r], m[3][r]});
-    return rows;
 }
 
 struct Frontal {
@@ -177,7 +172,7 @@ int run_fit_face(Args& args) {
     nlohmann::json json = {{"frontal_frame", frontal->frame},
                            {"frontal_yaw_score", frontal->yaw_score},
                            {"landmarks_lifted", lifted.lifted},
-                           {"model_to_proxy", matrix_rows(fit->model_to_proxy)},
+                           {"model_to_proxy", io::rigid_rows_json(fit->model_to_proxy)},
                            {"identity", fit->identity},
                            {"expression", fit->expression},
                            {"energy", fit->energy},

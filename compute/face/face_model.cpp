@@ -8,6 +8,13 @@ glm::dvec3 FaceModel::delta(uint32_t target, uint32_t vertex) const {
     return {dequantise(q.x, s), dequantise(q.y, s), dequantise(q.z, s)};
 }
 
+std::vector<uint32_t> FaceModel::region_vertices(std::string_view name) const {
+    std::vector<uint32_t> out;
+    if (const FaceRegion* r = region(name))
+        for (uint32_t v = r->vertex_begin; v < r->vertex_end; ++v) out.push_back(v);
+    return out;
+}
+
 const FaceRegion* FaceModel::region(std::string_view name) const {
     for (const FaceRegion& r : regions)
         if (r.name == name) return &r;

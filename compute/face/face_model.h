@@ -73,6 +73,8 @@ struct FaceModel {
     // The dequantised delta of `target` at render vertex `vertex`, in metres.
     glm::dvec3 delta(uint32_t target, uint32_t vertex) const;
     const FaceRegion* region(std::string_view name) const;
+    // The model vertices of a region, in order; empty when there is no such region.
+    std::vector<uint32_t> region_vertices(std::string_view name) const;
     // Index of a target by name, or −1.
     int target_index(std::string_view name) const;
 };

@@ -19,8 +19,8 @@ std::vector<uint32_t> dense_vertices(const face::FaceModel& model, int stride, f
     std::vector<uint32_t> all;
     if (auto it = model.vertex_sets.find("fitting"); it != model.vertex_sets.end() && !it->second.empty())
         all = it->second;
-    else if (const face::FaceRegion* face = model.region("face"))
-        for (uint32_t v = face->vertex_begin; v < face->vertex_end; ++v) all.push_back(v);
+    else
+        all = model.region_vertices("face");
     std::vector<uint32_t> out;
     // The brows' mean height (landmarks 17–26) in model space, where y points down.
     double brow = 0;

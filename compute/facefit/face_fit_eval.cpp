@@ -11,17 +11,6 @@
 
 namespace headon::facefit {
 
-namespace {
-
-std::vector<uint32_t> region_vertices(const face::FaceModel& model, const char* name) {
-    std::vector<uint32_t> out;
-    if (const face::FaceRegion* r = model.region(name))
-        for (uint32_t v = r->vertex_begin; v < r->vertex_end; ++v) out.push_back(v);
-    return out;
-}
-
-}  // namespace
-
 Result<FaceFitTruth> load_face_fit_truth(const io::Sequence& sequence, size_t proxy_frame, size_t frontal_frame) {
     FaceFitTruth truth;
     const std::filesystem::path actor_path = sequence.dir / "groundtruth" / "actor.json";
@@ -69,20 +58,20 @@ FaceFitErrors evaluate_face_fit(const face::FaceModel& model, const FaceFitResul
         for (uint32_t v : vertices) d.push_back(1000.0 * glm::length(a[v] - actual[v]));
         return d;
     };
-    const std::vector<double> narrow = distances(fitted, region_vertices(model, "narrow_face_area"));
+    const std::vector<double> narrow = distances(fitted, model.region_vertices("narrow_face_area"));
     e.face_mean_mm = mean(narrow);
     e.face_p95_mm = quantile(narrow, 0.95);
     e.face_max_mm = narrow.empty() ? 0.0 : *std::max_element(narrow.begin(), narrow.end());
-    e.full_face_mean_mm = mean(distances(fitted, region_vertices(model, "full_face_area")));
+    e.full_face_mean_mm = mean(distances(fitted, model.region_vertices("full_face_area")));
     {
         std::vector<glm::dvec3> from, to;
-        for (uint32_t v : region_vertices(model, "narrow_face_area")) from.push_back(fitted[v]), to.push_back(actual[v]);
+        for (uint32_t v : model.region_vertices("narrow_face_area")) from.push_back(fitted[v]), to.push_back(actual[v]);
         const glm::dmat4 align = eval::align_rigid(from, to);
         std::vector<double> d;
         for (size_t i = 0; i < from.size(); ++i) d.push_back(1000.0 * glm::length(glm::dvec3(align * glm::dvec4(from[i], 1.0)) - to[i]));
         e.shape_mean_mm = mean(d);
     }
-    e.initial_face_mean_mm = mean(distances(start, region_vertices(model, "narrow_face_area")));
+    e.initial_face_mean_mm = mean(distances(start, model.region_vertices("narrow_face_area")));
     const landmarks::LandmarkPoints projected = project_landmarks(model, fitted, intrinsics, camera_from_proxy);
     double all = 0, inner = 0;
     for (size_t l = 0; l < projected.size(); ++l) {

@@ -37,13 +37,6 @@ constexpr double k_solve_tol = 1e-2;
 
 FaceFitKernelTimes g_times;
 
-std::vector<uint32_t> range_vertices(const face::FaceModel& model, const char* region) {
-    std::vector<uint32_t> out;
-    if (const face::FaceRegion* r = model.region(region))
-        for (uint32_t v = r->vertex_begin; v < r->vertex_end; ++v) out.push_back(v);
-    return out;
-}
-
 reference::Constraint to_double(const shader::FitConstraint& c) {
     return {glm::dvec3(c.target), double(c.target.w), glm::dvec3(c.normal), double(c.normal.w)};
 }
@@ -65,7 +58,7 @@ FitScene make_fit_scene(const face::FaceModel& model, uint32_t seed) {
                                  glm::rotate(glm::dmat4(1.0), glm::radians(12.0), glm::normalize(glm::dvec3(0.3, 1, 0.1)));
     std::vector<glm::vec3> proxy_points;
     for (const char* region : {"face", "head_and_neck"})
-        for (uint32_t v : range_vertices(model, region)) {
+        for (uint32_t v : model.region_vertices(region)) {
             const glm::dvec3 p(true_pose * glm::dvec4(true_positions[v], 1.0));
             proxy_points.emplace_back(p);
             problem.proxy_points.emplace_back(glm::vec3(p), 1.0f);

@@ -6,6 +6,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "compute/icp/icp_reference.h"
+
 namespace headon::facefit::reference {
 
 namespace {
@@ -25,14 +27,6 @@ double regulariser(uint32_t u, const LmRule& rule) {
 }
 
 bool unused(uint32_t u, const LmRule& rule) { return u >= 6 + rule.identity_count + rule.expression_count; }
-
-glm::dmat3 rodrigues(const glm::dvec3& w) {
-    const double theta = glm::length(w);
-    if (theta < 1e-12) return glm::dmat3(1.0);
-    const glm::dvec3 k = w / theta;
-    const glm::dmat3 K(0.0, k.z, -k.y, -k.z, 0.0, k.x, k.y, -k.x, 0.0);  // column-major [k]×
-    return glm::dmat3(1.0) + std::sin(theta) * K + (1.0 - std::cos(theta)) * (K * K);
-}
 
 }  // namespace
 
@@ -181,7 +175,9 @@ void lm_step(LmState& state, std::span<const double> gram, const LmRule& rule) {
         return;
     }
     auto x = [&](uint32_t u) { return y.at<double>(int(u)) / std::sqrt(std::max(diagonal(u), 1e-30)); };
-    const glm::dmat3 R = rodrigues({x(0), x(1), x(2)}) * glm::dmat3(state.accepted_pose);
+    // exp(ω) as ICP's reference computes it; here it turns the rotation only (about the model's origin).
+    const glm::dmat3 R = glm::dmat3(icp::reference::apply_increment(glm::dmat4(1.0), {x(0), x(1), x(2), 0, 0, 0})) *
+                         glm::dmat3(state.accepted_pose);
     glm::dmat4 pose(R);
     pose[3] = glm::dvec4(glm::dvec3(state.accepted_pose[3]) + glm::dvec3(x(3), x(4), x(5)), 1.0);
     state.candidate_pose = pose;

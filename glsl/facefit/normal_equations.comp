@@ -8,6 +8,7 @@
 // Splitting the rows into chunks gives a GPU enough invocations and keeps each chunk's rows in
 // the cache while the blocks that read them run; the upper triangle halves the work.
 #include "common/facefit_interface.h"
+#include "facefit/upper_blocks.glsl"
 
 layout(local_size_x = HEADON_FIT_WORKGROUP, local_size_y = 1, local_size_z = 1) in;
 
@@ -18,13 +19,8 @@ layout(push_constant) uniform PushBlock { NormalEquationsPush pc; };
 void main() {
     const uint b = min(gl_GlobalInvocationID.x, HEADON_FIT_UPPER_BLOCKS - 1u);
     const uint s = gl_WorkGroupID.y;
-    // Block b → (i, j): row i of the upper triangle holds 42 − i blocks.
-    uint i = 0u, first = 0u;
-    while (first + (HEADON_FIT_ROW_VEC4S - i) <= b) {
-        first += HEADON_FIT_ROW_VEC4S - i;
-        ++i;
-    }
-    const uint j = i + (b - first);
+    const uvec2 block = upper_block(b);
+    const uint i = block.x, j = block.y;
     const uint begin = s * pc.rows_per_chunk;
     const uint end = min(begin + pc.rows_per_chunk, pc.row_count);
     vec4 g0 = vec4(0.0), g1 = vec4(0.0), g2 = vec4(0.0), g3 = vec4(0.0);

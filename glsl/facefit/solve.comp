@@ -9,6 +9,7 @@
 //   R ← exp(ω)·R, t ← t + τ, coefficients ← coefficients + x, expressions clamped to [0, 1].
 // CPU reference: facefit::reference::lm_step (compute/facefit/facefit_reference.h).
 #include "common/facefit_interface.h"
+#include "common/so3.glsl"
 
 #define LANES 128u
 #define N HEADON_FIT_UNKNOWNS
@@ -38,14 +39,6 @@ float G(uint r, uint c) { return accepted_gram[r * HEADON_FIT_COLUMNS + c]; }
 void sync() {
     memoryBarrierBuffer();
     barrier();
-}
-
-mat3 rodrigues(vec3 w) {
-    float theta = length(w);
-    if (theta < 1e-12) return mat3(1.0);
-    vec3 k = w / theta;
-    mat3 K = mat3(0.0, k.z, -k.y, -k.z, 0.0, k.x, k.y, -k.x, 0.0);  // column-major [k]×
-    return mat3(1.0) + sin(theta) * K + (1.0 - cos(theta)) * (K * K);
 }
 
 void main() {

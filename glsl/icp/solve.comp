@@ -5,6 +5,7 @@
 // solves A ξ = −b by Cholesky and updates T ← [Rodrigues(ω) | τ] · T.
 // CPU reference: icp::reference::solve / apply_increment.
 #include "common/icp_interface.h"
+#include "common/so3.glsl"
 
 layout(local_size_x = HEADON_ICP_PARTIAL_STRIDE, local_size_y = 1, local_size_z = 1) in;
 
@@ -13,14 +14,6 @@ layout(std430, binding = 1) readonly buffer Partials { float partials[]; };
 layout(push_constant) uniform PushBlock { IcpSolvePush pc; };
 
 shared float sums[HEADON_ICP_PARTIAL_STRIDE];
-
-mat3 rodrigues(vec3 w) {
-    float theta = length(w);
-    if (theta < 1e-12) return mat3(1.0);
-    vec3 k = w / theta;
-    mat3 K = mat3(0.0, k.z, -k.y, -k.z, 0.0, k.x, k.y, -k.x, 0.0);  // column-major [k]×
-    return mat3(1.0) + sin(theta) * K + (1.0 - cos(theta)) * (K * K);
-}
 
 void main() {
     uint column = gl_LocalInvocationID.x;
