@@ -12,14 +12,6 @@
 
 namespace headon::eyes {
 
-namespace {
-
-// The proxy's geometry, uploaded into its persistent buffers by the first graph only.
-struct ProxyHandles {
-    graph::BufferHandle positions, triangles;
-};
-
-}  // namespace
 
 ProxyTracker::ProxyTracker(gpu::Context& context, const Intrinsics& intrinsics, const ProxyTrackerParams& params)
     : m_context(context), m_intrinsics(intrinsics), m_params(params), m_pool(context) {}
@@ -29,40 +21,22 @@ Result<std::unique_ptr<ProxyTracker>> ProxyTracker::create(gpu::Context& context
     if (auto ok = depth::validate(params.depth, intrinsics); !ok) return ok.error();
     if (params.depth.levels > int(params.icp.iterations.size()))
         return make_error("eye tracking: levels must be between 1 and " + std::to_string(params.icp.iterations.size()));
-    if (proxy.triangles.empty()) return make_error("the proxy mesh has no triangles");
+    auto mesh = raster::StaticMesh::create(context, proxy, "eyes.proxy");
+    if (!mesh) return mesh.error();
     std::unique_ptr<ProxyTracker> t(new ProxyTracker(context, intrinsics, params));
-    for (const auto& p : proxy.positions) t->m_position_data.emplace_back(p, 1.0f);
-    for (const auto& tri : proxy.triangles) t->m_triangle_data.emplace_back(tri, 0u);
-    auto make = [&](size_t bytes, const char* name) -> Result<gpu::Buffer> {
-        return gpu::Buffer::create(context, {.size = bytes, .name = name});
-    };
-    auto positions = make(t->m_position_data.size() * sizeof(glm::vec4), "eyes.proxy.positions");
-    if (!positions) return positions.error();
-    auto triangles = make(t->m_triangle_data.size() * sizeof(glm::uvec4), "eyes.proxy.triangles");
-    if (!triangles) return triangles.error();
-    auto state = make(sizeof(shader::IcpState), "eyes.icp.state");
+    t->m_proxy = std::move(*mesh);
+    auto state = gpu::Buffer::create(context, {.size = sizeof(shader::IcpState), .name = "eyes.icp.state"});
     if (!state) return state.error();
-    t->m_positions = std::move(*positions), t->m_triangles = std::move(*triangles), t->m_state = std::move(*state);
+    t->m_state = std::move(*state);
     return t;
 }
 
 namespace {
 
-graph::BufferHandle draw_proxy_depth(graph::FrameGraph& graph, gpu::Buffer& positions, gpu::Buffer& triangles,
-                                     const std::vector<glm::vec4>& position_data,
-                                     const std::vector<glm::uvec4>& triangle_data, bool& uploaded,
-                                     const Intrinsics& k, const glm::dmat4& camera_from_proxy) {
-    ProxyHandles h{graph.import_buffer("eyes.proxy.positions", positions),
-                   graph.import_buffer("eyes.proxy.triangles", triangles)};
-    if (!uploaded) {
-        h.positions = graph.add_upload("eyes.proxy.positions.upload", h.positions, position_data.data(),
-                                       position_data.size() * sizeof(glm::vec4));
-        h.triangles = graph.add_upload("eyes.proxy.triangles.upload", h.triangles, triangle_data.data(),
-                                       triangle_data.size() * sizeof(glm::uvec4));
-        uploaded = true;
-    }
-    raster::MeshRasterInput mesh{h.positions, h.triangles, uint32_t(triangle_data.size()), glm::mat4(camera_from_proxy), 0, {}};
-    raster::RasterTargets targets = raster::add_mesh_raster(graph, {k, 0.05f}, mesh);
+graph::BufferHandle draw_proxy_depth(graph::FrameGraph& graph, raster::StaticMesh& proxy, const Intrinsics& k,
+                                     const glm::dmat4& camera_from_proxy) {
+    raster::RasterTargets targets =
+        raster::add_mesh_raster(graph, {k, 0.05f}, proxy.import(graph, glm::mat4(camera_from_proxy)));
     return graph.copy_image_to_new_buffer("eyes.proxy.depth", targets.depth);
 }
 
@@ -71,8 +45,7 @@ graph::BufferHandle draw_proxy_depth(graph::FrameGraph& graph, gpu::Buffer& posi
 Result<Image<float>> ProxyTracker::draw_depth(const glm::dmat4& camera_from_proxy) {
     Image<float> out(m_intrinsics.width, m_intrinsics.height);
     graph::FrameGraph graph(&m_context, &m_pool);
-    graph::BufferHandle drawn = draw_proxy_depth(graph, m_positions, m_triangles, m_position_data, m_triangle_data,
-                                                 m_uploaded, m_intrinsics, camera_from_proxy);
+    graph::BufferHandle drawn = draw_proxy_depth(graph, *m_proxy, m_intrinsics, camera_from_proxy);
     graph.add_readback("eyes.proxy.depth.readback", drawn, [&](const std::byte* data, size_t size) {
         std::memcpy(out.pixels.data(), data, std::min(size, out.pixels.size() * sizeof(float)));
     });
@@ -89,8 +62,7 @@ Result<ProxyAlignment> ProxyTracker::align(const Image<uint16_t>& depth_mm, cons
 
     // The proxy seen from the starting pose, as a pyramid ICP can align to (as ModelTracker does
     // with its ray cast).
-    graph::BufferHandle drawn = draw_proxy_depth(graph, m_positions, m_triangles, m_position_data, m_triangle_data,
-                                                 m_uploaded, m_intrinsics, start);
+    graph::BufferHandle drawn = draw_proxy_depth(graph, *m_proxy, m_intrinsics, start);
     depth::DepthPyramid target;
     target.levels.push_back(
         {m_intrinsics, drawn, depth::add_vertex_normal(graph, drawn, m_intrinsics, 0, m_params.depth), {}, {}});

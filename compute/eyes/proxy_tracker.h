@@ -7,11 +7,13 @@
 // coarse-to-fine alignment of compute/icp; one readback of the ICP state and the drawn depth.
 // No new kernel: the passes are the existing raster, depth and ICP ones.
 #include <memory>
+#include <optional>
 
 #include <glm/ext/matrix_double4x4.hpp>
 
 #include "compute/depth/depth_params.h"
 #include "compute/icp/icp_params.h"
+#include "compute/raster/static_mesh.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/resources.h"
 #include "engine/graph/transient_pool.h"
@@ -58,10 +60,8 @@ private:
     Intrinsics m_intrinsics;
     ProxyTrackerParams m_params;
     graph::TransientPool m_pool;
-    gpu::Buffer m_positions, m_triangles, m_state;
-    std::vector<glm::vec4> m_position_data;
-    std::vector<glm::uvec4> m_triangle_data;
-    bool m_uploaded = false;
+    std::optional<raster::StaticMesh> m_proxy;
+    gpu::Buffer m_state;
 };
 
 }  // namespace headon::eyes

@@ -5,6 +5,7 @@
 
 #include "compute/common/gpu_run.h"
 #include "compute/raster/raster_passes.h"
+#include "compute/raster/static_mesh.h"
 
 namespace headon::segmentation {
 
@@ -18,13 +19,9 @@ Result<std::vector<cv::Mat>> render_proxy_masks(gpu::Context& context, graph::Tr
                                                 const io::TriangleMesh& proxy, const Intrinsics& camera,
                                                 const std::vector<glm::dmat4>& camera_from_proxy,
                                                 const std::function<void(size_t, size_t)>& progress) {
-    if (proxy.triangles.empty()) return make_error("the proxy mesh has no triangles");
-    std::vector<glm::vec4> positions;
-    positions.reserve(proxy.positions.size());
-    for (const glm::vec3& p : proxy.positions) positions.emplace_back(p, 1.0f);
-    std::vector<glm::uvec4> triangles;
-    triangles.reserve(proxy.triangles.size());
-    for (const glm::uvec3& t : proxy.triangles) triangles.emplace_back(t, 0u);
+    // Uploaded once, with the first batch; the later batches only draw it.
+    auto mesh = raster::StaticMesh::create(context, proxy, "segmentation.proxy");
+    if (!mesh) return mesh.error();
 
     std::vector<cv::Mat> masks;
     const size_t n = camera_from_proxy.size();
@@ -32,12 +29,9 @@ Result<std::vector<cv::Mat>> render_proxy_masks(gpu::Context& context, graph::Tr
         const size_t end = std::min(n, begin + k_frames_per_graph);
         std::vector<std::vector<float>> depth(end - begin);
         auto ok = gpu_run::run_once(context, pool, [&](graph::FrameGraph& graph) {
-            const auto positions_buffer = gpu_run::upload(graph, "segmentation.proxy.positions", positions);
-            const auto triangles_buffer = gpu_run::upload(graph, "segmentation.proxy.triangles", triangles);
             for (size_t i = begin; i < end; ++i) {
-                const raster::MeshRasterInput mesh{positions_buffer, triangles_buffer, uint32_t(triangles.size()),
-                                                   glm::mat4(camera_from_proxy[i]), 0, {}};
-                const raster::RasterTargets targets = raster::add_mesh_raster(graph, {camera, 0.05f}, mesh);
+                const raster::RasterTargets targets =
+                    raster::add_mesh_raster(graph, {camera, 0.05f}, mesh->import(graph, glm::mat4(camera_from_proxy[i])));
                 const std::string name = "segmentation.proxy.depth." + std::to_string(i);
                 gpu_run::read_into(graph, name + ".readback", graph.copy_image_to_new_buffer(name, targets.depth),
                                    depth[i - begin]);
