@@ -17,6 +17,7 @@
 #include "compute/facefit/face_fit.h"
 #include "compute/facefit/face_fit_eval.h"
 #include "compute/facefit/face_fit_picture.h"
+#include "compute/facefit/frontal_frame.h"
 #include "compute/facefit/landmark_lifting.h"
 #include "compute/landmarks/dlib_landmarks.h"
 #include "engine/io/atomic_file.h"
@@ -45,12 +46,6 @@ void print_fit_face_help() {
         "  --picture FILE.png  the fitted face over the frontal frame, landmarks detected (green) and fitted (red)\n"
         "  --device D --validation");
 }
-
-struct Frontal {
-    size_t frame = 0;
-    landmarks::LandmarkPoints points{};
-    double yaw_score = 0;
-};
 
 }  // namespace
 
@@ -135,19 +130,12 @@ int run_fit_face(Args& args) {
         for (size_t f = proxy_frame; f < sequence->frames.size(); f += size_t(stride))
             if (proxy_from_camera[f]) candidates.push_back(f);
     }
-    std::optional<Frontal> frontal;
     Progress progress("headon fit-face: landmarks, frame", candidates.size());
-    for (size_t c = 0; c < candidates.size(); ++c) {
-        auto frame = io::read_frame(*sequence, candidates[c], {.color = true, .depth = false});
-        if (!frame) return fail(frame.error().reason);
-        const landmarks::GreyImage grey = landmarks::to_grey(frame->color);
-        const std::vector<landmarks::FaceDetection> faces = (*detector)->detect_faces(grey);
-        progress.update(c + 1, "(%zu), %zu faces", candidates[c], faces.size());
-        if (faces.empty()) continue;
-        const landmarks::LandmarkPoints points = (*detector)->fit(grey, faces.front().box);
-        const double score = facefit::landmark_yaw_score(points);
-        if (!frontal || std::abs(score) < std::abs(frontal->yaw_score)) frontal = Frontal{candidates[c], points, score};
-    }
+    auto found = facefit::find_frontal_frame(*sequence, candidates, **detector, [&](size_t done, size_t, size_t frame, size_t faces) {
+        progress.update(done, "(%zu), %zu faces", frame, faces);
+    });
+    if (!found) return fail(found.error().reason);
+    const std::optional<facefit::FrontalFrame>& frontal = *found;
     progress.end_line();
     if (!frontal)
         return fail("no face found in " + headon::quoted(std::filesystem::path(*sequence_dir)) + " (searched " + std::to_string(candidates.size()) +

@@ -17,11 +17,10 @@
 #include "compute/common/gpu_run.h"
 #include "compute/depth/depth_background.h"
 #include "compute/eval/reconstruction_eval.h"
-#include "compute/mesh/marching_cubes.h"
 #include "compute/mesh/mesh_cleanup.h"
 #include "compute/raster/raster_conformance.h"
 #include "compute/raster/raster_passes.h"
-#include "compute/tsdf/model_tracker.h"
+#include "compute/tsdf/fuse_sequence.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/image_write.h"
 #include "engine/io/mesh_file.h"
@@ -150,65 +149,30 @@ int run_reconstruct(Args& args) {
         background = std::move(*loaded);
     }
 
-    tsdf::ModelTrackerParams params;
-    params.depth.depth_max_m = float(max_depth);
-    params.tsdf.voxel_size_m = float(voxel);
-    params.tsdf.max_blocks = uint32_t(std::max(max_blocks, 0));
-    auto created = tsdf::ModelTracker::create(*gpu, (*source)->intrinsics(), params, false);
-    if (!created) {
-        std::fprintf(stderr, "headon reconstruct: %s\n", created.error().reason.c_str());
-        return 1;
-    }
-    auto& tracker = **created;
-    std::vector<io::TumPose> poses;
-    std::vector<glm::dmat4> camera_to_first;
-    double total_ms = 0;
-    Progress progress("headon reconstruct: frame", ids.size());
-    for (size_t i = 0; i < ids.size(); ++i) {
-        auto frame = (*source)->load(ids[i], false);
-        if (!frame) {
-            progress.end_line();
-            std::fprintf(stderr, "headon reconstruct: %s\n", frame.error().reason.c_str());
-            return 1;
-        }
-        if (!background.pixels.empty())
-            if (auto removed = depth::remove_depth_background(frame->depth_mm, background, background_margin); !removed) {
-                progress.end_line();
-                std::fprintf(stderr, "headon reconstruct: frame %d: %s\n", ids[i], removed.error().reason.c_str());
-                return 1;
-            }
-        auto step = tracker.track(frame->depth_mm, nullptr);
-        if (!step) {
-            progress.end_line();
-            std::fprintf(stderr, "headon reconstruct: frame %d: %s\n", ids[i], step.error().reason.c_str());
-            return 1;
-        }
-        total_ms += step->wall_ms;
-        poses.push_back(io::to_tum_pose(frame->timestamp_s, step->camera_to_world));
-        camera_to_first.push_back(step->camera_to_world);
-        progress.update(i + 1, "(%d), %.1f ms, %.0f inliers, %u blocks", ids[i], step->wall_ms, step->inliers,
-                        tracker.counters().blocks);
-    }
+    tsdf::FusionParams params;
+    params.tracker.depth.depth_max_m = float(max_depth);
+    params.tracker.tsdf.voxel_size_m = float(voxel);
+    params.tracker.tsdf.max_blocks = uint32_t(std::max(max_blocks, 0));
+    params.cleanup = cleanup;
+    params.background_margin_m = background_margin;
     graph::TransientPool pool(*gpu);
-    const auto extract_start = std::chrono::steady_clock::now();
-    auto extracted = mesh::extract_mesh(*gpu, pool, tracker.volume(), tracker.counters().blocks);
-    if (!extracted) {
-        std::fprintf(stderr, "headon reconstruct: %s\n", extracted.error().reason.c_str());
+    Progress progress("headon reconstruct: frame", ids.size());
+    auto fused = tsdf::fuse_sequence(*gpu, pool, **source, ids, background, params,
+                                     [&](size_t done, size_t, int id, double ms, float inliers, uint32_t blocks) {
+                                         progress.update(done, "(%d), %.1f ms, %.0f inliers, %u blocks", id, ms, inliers, blocks);
+                                     });
+    progress.end_line();
+    if (!fused) {
+        std::fprintf(stderr, "headon reconstruct: %s\n", fused.error().reason.c_str());
         return 1;
     }
-    const double extract_ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - extract_start).count();
-    io::TriangleMesh& mesh = extracted->mesh;
-    const size_t raw_triangles = mesh.triangles.size();
-    auto cleaned = mesh::cleanup_mesh(mesh, cleanup);
-    if (!cleaned) {
-        std::fprintf(stderr, "headon reconstruct: cleanup: %s\n", cleaned.error().reason.c_str());
-        return 1;
-    }
-    if (mesh.triangles.empty()) {
-        std::fprintf(stderr, "headon reconstruct: the fused volume holds no surface (check --max-depth and the frames)\n");
-        return 1;
-    }
+    io::TriangleMesh& mesh = fused->mesh;
+    std::vector<io::TumPose> poses;
+    for (size_t i = 0; i < fused->ids.size(); ++i) poses.push_back(io::to_tum_pose(fused->timestamps_s[i], fused->camera_to_first[i]));
+    const std::vector<glm::dmat4>& camera_to_first = fused->camera_to_first;
+    const auto* cleaned = &fused->cleanup;
+    const size_t raw_triangles = fused->raw_triangles;
+    const double extract_ms = fused->extract_ms;
     auto written = ext == ".ply" ? io::write_ply(mesh_path, mesh) : io::write_glb(mesh_path, mesh);
     if (!written) {
         std::fprintf(stderr, "headon reconstruct: %s\n", written.error().reason.c_str());
@@ -228,9 +192,9 @@ int run_reconstruct(Args& args) {
         std::fprintf(stderr, "headon reconstruct: %u validation message(s)\n", gpu->validation_message_count());
         return 1;
     }
-    const uint32_t blocks = tracker.counters().blocks;
-    const uint64_t bytes = uint64_t(blocks) * tracker.volume().block_bytes() + tracker.volume().table_bytes();
-    const double ms_per_frame = total_ms / double(ids.size());
+    const uint32_t blocks = fused->blocks;
+    const uint64_t bytes = fused->bytes;
+    const double ms_per_frame = fused->ms_per_frame;
     nlohmann::json evaluation;
     if (groundtruth) {
         std::fprintf(stderr, "headon reconstruct: evaluating against the ground truth\n");
@@ -250,7 +214,7 @@ int run_reconstruct(Args& args) {
                 raw_triangles, mesh.triangles.size(), cleaned->components_dropped, cleaned->components,
                 cleaned->triangles_dropped, cleaned->non_manifold, cleaned->holes_filled);
     std::printf("volume        %u blocks of %u, %.1f MiB in use (%.1f MiB held), voxel %.4f m\n", blocks,
-                params.tsdf.max_blocks, bytes / 1048576.0, tracker.volume().capacity_bytes() / 1048576.0, voxel);
+                params.tracker.tsdf.max_blocks, bytes / 1048576.0, fused->capacity_bytes / 1048576.0, voxel);
     std::printf("ms per frame  %.1f (mean wall time: upload, preprocessing, ray cast, ICP, fusion)\n", ms_per_frame);
     if (!evaluation.is_null()) {
         std::printf("surface       reconstruction → truth: mean %.2f mm, p95 %.2f mm, max %.1f mm (%zu vertices)\n",

@@ -25,6 +25,7 @@ size_t component_count(ElementType type) {
         case ElementType::vec2: return 2;
         case ElementType::vec3: return 3;
         case ElementType::vec4: return 4;
+        case ElementType::mat4: return 16;
     }
     return 0;
 }
@@ -170,6 +171,62 @@ Result<std::vector<std::byte>> read_accessor_bytes(const tinygltf::Model& model,
     } else {
         for (size_t i = 0; i < accessor.count; ++i) std::memcpy(&out[i * element_bytes], src + i * stride, element_bytes);
     }
+    return out;
+}
+
+namespace {
+
+// `bytes` bytes at `offset` inside buffer view `view_index`, bounds-checked.
+Result<const unsigned char*> view_span(const tinygltf::Model& model, int view_index, size_t offset, size_t bytes,
+                                       const std::string& label) {
+    if (view_index < 0 || size_t(view_index) >= model.bufferViews.size()) return make_error(label + " has no buffer view");
+    const tinygltf::BufferView& view = model.bufferViews[size_t(view_index)];
+    if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size()) return make_error(label + " has no buffer");
+    const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
+    if (offset + bytes > view.byteLength || view.byteOffset + view.byteLength > data.size())
+        return make_error(label + " reaches past the end of its buffer (truncated file?)");
+    return data.data() + view.byteOffset + offset;
+}
+
+}  // namespace
+
+Result<SparseBytes> read_sparse_accessor_bytes(const tinygltf::Model& model, int index, ComponentType component,
+                                               ElementType element, const std::string& what) {
+    const std::string label = "accessor " + std::to_string(index) + " (" + what + ")";
+    if (index < 0 || size_t(index) >= model.accessors.size()) return make_error(label + " does not exist");
+    const tinygltf::Accessor& accessor = model.accessors[size_t(index)];
+    if (!accessor.sparse.isSparse) return make_error(label + " is not sparse");
+    if (accessor.bufferView >= 0) return make_error(label + " is sparse over a buffer view, which HeadOn does not read");
+    if (accessor.componentType != int(component) || accessor.type != int(element))
+        return make_error(label + " has component type " + std::to_string(accessor.componentType) + " and type " +
+                          std::to_string(accessor.type) + ", expected " + std::to_string(int(component)) + " and " +
+                          std::to_string(int(element)));
+    const auto& sparse = accessor.sparse;
+    if (sparse.count < 0 || size_t(sparse.count) > accessor.count) return make_error(label + ": sparse count out of range");
+    SparseBytes out;
+    out.count = accessor.count;
+    const size_t n = size_t(sparse.count);
+    const ComponentType index_type = ComponentType(sparse.indices.componentType);
+    if (index_type != ComponentType::u8 && index_type != ComponentType::u16 && index_type != ComponentType::u32)
+        return make_error(label + ": sparse indices of component type " + std::to_string(sparse.indices.componentType));
+    const size_t index_bytes = component_bytes(index_type);
+    auto indices = view_span(model, sparse.indices.bufferView, size_t(sparse.indices.byteOffset), n * index_bytes, label + " indices");
+    if (!indices) return indices.error();
+    out.indices.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+        uint32_t value = 0;
+        if (index_type == ComponentType::u8) value = (*indices)[i];
+        else if (index_type == ComponentType::u16) { uint16_t v; std::memcpy(&v, *indices + 2 * i, 2); value = v; }
+        else std::memcpy(&value, *indices + 4 * i, 4);
+        if (value >= accessor.count || (i > 0 && value <= out.indices[i - 1]))
+            return make_error(label + ": sparse index " + std::to_string(value) + " out of range or not ascending");
+        out.indices[i] = value;
+    }
+    const size_t element_bytes = component_bytes(component) * component_count(element);
+    auto values = view_span(model, sparse.values.bufferView, size_t(sparse.values.byteOffset), n * element_bytes, label + " values");
+    if (!values) return values.error();
+    out.values.resize(n * element_bytes);
+    if (n) std::memcpy(out.values.data(), *values, out.values.size());
     return out;
 }
 

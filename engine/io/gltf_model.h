@@ -37,6 +37,7 @@ enum class ElementType : int {
     vec2 = TINYGLTF_TYPE_VEC2,
     vec3 = TINYGLTF_TYPE_VEC3,
     vec4 = TINYGLTF_TYPE_VEC4,
+    mat4 = TINYGLTF_TYPE_MAT4,
 };
 enum class ViewTarget : int { none = 0, vertices = TINYGLTF_TARGET_ARRAY_BUFFER, indices = TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER };
 
@@ -90,6 +91,17 @@ Result<uint64_t> write_glb_verified(const tinygltf::Model& model, const std::fil
 // Sparse accessors are refused (HeadOn's files use none).
 Result<std::vector<std::byte>> read_accessor_bytes(const tinygltf::Model& model, int index, ComponentType component,
                                                    ElementType element, const std::string& what);
+
+// A sparse accessor over zeros (no base buffer view, as morph targets that move few vertices are
+// stored): the indices of the elements that are not zero (ascending, u8/u16/u32 on disk) and
+// their values' bytes, element by element.
+struct SparseBytes {
+    size_t count = 0;               // the accessor's element count
+    std::vector<uint32_t> indices;  // sparse.count, ascending, each < count
+    std::vector<std::byte> values;  // sparse.count elements
+};
+Result<SparseBytes> read_sparse_accessor_bytes(const tinygltf::Model& model, int index, ComponentType component,
+                                               ElementType element, const std::string& what);
 
 // The same as a dense array of T, where sizeof(T) must equal one element.
 template <class T>
