@@ -83,7 +83,7 @@ int run_eyes(Args& args) {
         std::fprintf(stderr, "headon eyes: %s\n", detector.error().reason.c_str());
         return 1;
     }
-    eyes::EyeCalibrationInput input{*sequence, *proxy, std::nullopt, groundtruth};
+    eyes::EyeCalibrationInput input{.sequence = *sequence, .proxy = *proxy, .groundtruth = groundtruth};
     if (body) input.body = *body;
     const eyes::EyeCalibrationParams params;
     std::unique_ptr<Progress> progress;

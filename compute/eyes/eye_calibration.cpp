@@ -95,17 +95,26 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
     EyeCalibration out;
     // The proxy and its body poses.
     std::error_code ec;
-    if (!fs::is_regular_file(input.proxy, ec)) return make_error("the proxy mesh " + quoted(input.proxy) + " does not exist");
-    auto proxy = io::read_ply(input.proxy);
-    if (!proxy) return proxy.error();
-    fs::path poses_path = input.proxy;
-    poses_path.replace_extension();
-    poses_path += ".poses.txt";
-    if (!fs::is_regular_file(poses_path, ec))
-        return make_error("the proxy's body poses " + quoted(poses_path) + " do not exist (written by headon reconstruct)");
-    auto body_poses = io::read_tum_trajectory(poses_path);
-    if (!body_poses) return body_poses.error();
-    if (body_poses->empty()) return make_error(quoted(poses_path) + " holds no pose");
+    io::TriangleMesh proxy_file;
+    std::vector<glm::dmat4> body_poses = input.body_camera_to_proxy;
+    if (!input.proxy_mesh) {
+        if (!fs::is_regular_file(input.proxy, ec)) return make_error("the proxy mesh " + quoted(input.proxy) + " does not exist");
+        auto read = io::read_ply(input.proxy);
+        if (!read) return read.error();
+        proxy_file = std::move(*read);
+        fs::path poses_path = input.proxy;
+        poses_path.replace_extension();
+        poses_path += ".poses.txt";
+        if (!fs::is_regular_file(poses_path, ec))
+            return make_error("the proxy's body poses " + quoted(poses_path) + " do not exist (written by headon reconstruct)");
+        auto poses = io::read_tum_trajectory(poses_path);
+        if (!poses) return poses.error();
+        if (poses->empty()) return make_error(quoted(poses_path) + " holds no pose");
+        body_poses.clear();
+        for (const io::TumPose& pose : *poses) body_poses.push_back(io::to_matrix(pose));
+    }
+    if (body_poses.empty()) return make_error("the proxy has no body poses");
+    const io::TriangleMesh* proxy = input.proxy_mesh ? input.proxy_mesh : &proxy_file;
 
     auto sequence = io::open_sequence(input.sequence);
     if (!sequence) return sequence.error();
@@ -139,12 +148,12 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
     const auto tracking_started = Clock::now();
     auto current = load_frame(*sequence, 0);  // the frame being worked on, frame 0 first
     if (!current) return current.error();
-    const size_t candidates = std::min(body_poses->size(), size_t(std::max(1, params.start_candidates)));
+    const size_t candidates = std::min(body_poses.size(), size_t(std::max(1, params.start_candidates)));
     double best_agreement = -1;
     glm::dmat4 best_pose(1.0);
     for (size_t c = 0; c < candidates; ++c) {
-        const size_t index = c * body_poses->size() / candidates;
-        const glm::dmat4 start = glm::inverse(io::to_matrix((*body_poses)[index]));  // proxy → body camera `index`
+        const size_t index = c * body_poses.size() / candidates;
+        const glm::dmat4 start = glm::inverse(body_poses[index]);  // proxy → body camera `index`
         auto once = (*tracker)->align(current->depth_mm, start);
         if (!once) return once.error();
         auto twice = (*tracker)->align(current->depth_mm, once->camera_from_proxy);

@@ -51,6 +51,9 @@ struct EyeCalibrationParams {
 struct EyeCalibrationInput {
     std::filesystem::path sequence;    // the eye-calibration sequence folder
     std::filesystem::path proxy;       // the proxy PLY; its body poses in <stem>.poses.txt
+    // Or the proxy in memory (`headon calibrate` has just fused it): when set, `proxy` is not read.
+    const io::TriangleMesh* proxy_mesh = nullptr;
+    std::vector<glm::dmat4> body_camera_to_proxy;  // with proxy_mesh: the body frames' poses
     std::optional<std::filesystem::path> body;  // the body-calibration sequence: its camera must match
     bool groundtruth = false;          // evaluate against the sequences' synthetic ground truth (needs body)
 };

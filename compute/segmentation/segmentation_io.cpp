@@ -94,14 +94,22 @@ Result<LoadedSegmentationInput> load_segmentation_input(const SegmentationSource
     const Intrinsics camera = info.color->calibration->pinhole;
     out.input.camera = camera;
 
-    auto proxy = io::read_ply(s.proxy);
-    if (!proxy) return make_error("--proxy: " + proxy.error().reason);
-    out.input.proxy = std::make_shared<const io::TriangleMesh>(std::move(*proxy));
     std::filesystem::path poses_path = s.proxy;
     poses_path.replace_extension();
     poses_path += ".poses.txt";
-    auto poses = io::read_tum_trajectory(poses_path);
-    if (!poses) return make_error("the proxy's poses: " + poses.error().reason);
+    std::vector<io::TumPose> poses_read;
+    if (s.proxy_mesh) {
+        out.input.proxy = s.proxy_mesh;
+        poses_path = "the fused poses";
+    } else {
+        auto proxy = io::read_ply(s.proxy);
+        if (!proxy) return make_error("--proxy: " + proxy.error().reason);
+        out.input.proxy = std::make_shared<const io::TriangleMesh>(std::move(*proxy));
+        auto read = io::read_tum_trajectory(poses_path);
+        if (!read) return make_error("the proxy's poses: " + read.error().reason);
+        poses_read = std::move(*read);
+    }
+    const std::vector<io::TumPose>* poses = s.proxy_mesh ? &s.proxy_poses : &poses_read;
 
     auto background = io::open_sequence(s.background);
     if (!background) return make_error("--background: " + background.error().reason);

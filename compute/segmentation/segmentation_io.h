@@ -9,6 +9,7 @@
 // It is written into a hidden sibling `.DIR.partial-<pid>` and renamed into place, so DIR is never
 // half written; --overwrite replaces only a folder holding segmentation.json (or an empty one).
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -17,6 +18,7 @@
 
 #include "compute/segmentation/segment_sequence.h"
 #include "engine/io/mesh_file.h"
+#include "engine/io/tum_trajectory.h"
 #include "engine/util/result.h"
 
 namespace headon::segmentation {
@@ -31,6 +33,9 @@ struct LoadedSegmentationInput {
 
 struct SegmentationSources {
     std::filesystem::path sequence, proxy, background;
+    // Or the proxy and its poses in memory (`headon calibrate` has just fused them): `proxy` is not read.
+    std::shared_ptr<const io::TriangleMesh> proxy_mesh;
+    std::vector<io::TumPose> proxy_poses;
     int first = -1, last = -1;       // frame indices; -1: from the start / to the end
     bool with_groundtruth = false;
 };
