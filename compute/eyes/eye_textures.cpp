@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <system_error>
-#include <unistd.h>
 
 #include "engine/io/atomic_file.h"
+#include "engine/io/atomic_folder.h"
 #include "engine/io/image_write.h"
 #include "engine/util/quoted.h"
 #include "engine/util/statistics.h"
@@ -58,33 +57,12 @@ Result<void> write_eye_folder(const std::filesystem::path& dir, const std::vecto
         if (!empty && !fs::exists(dir / "eyes.json", ec))
             return make_error(quoted(dir) + " exists and is not an eye folder (no eyes.json): not replaced");
     }
-    const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
-    if (!fs::is_directory(parent, ec)) return make_error("the folder " + quoted(parent) + " does not exist");
-    std::random_device random;
-    const std::string tag = std::to_string(getpid()) + "-" + std::to_string(random());
-    const fs::path partial = parent / ("." + dir.filename().string() + ".partial-" + tag);
-    const auto abandon = [&](Error e) {
-        fs::remove_all(partial, ec);
-        return e;
-    };
-    if (!fs::create_directory(partial, ec)) return make_error("cannot create " + quoted(partial) + ": " + ec.message());
+    auto folder = io::AtomicFolder::create(dir, [](const fs::path& existing) { return fs::exists(existing / "eyes.json"); });
+    if (!folder) return folder.error();
     for (const NamedTexture& t : textures)
-        if (auto ok = io::write_png_rgb(partial / t.file, *t.image); !ok) return abandon(ok.error());
-    if (auto ok = io::write_file_atomic(partial / "eyes.json", index.dump(2) + "\n"); !ok) return abandon(ok.error());
-    // Move the old folder aside first, so `dir` is always either the old or the new one.
-    const fs::path old = parent / ("." + dir.filename().string() + ".old-" + tag);
-    const bool replacing = fs::exists(dir, ec);
-    if (replacing) {
-        fs::rename(dir, old, ec);
-        if (ec) return abandon(make_error("cannot move " + quoted(dir) + " aside: " + ec.message()));
-    }
-    fs::rename(partial, dir, ec);
-    if (ec) {
-        if (replacing) fs::rename(old, dir, ec);
-        return abandon(make_error("cannot rename the eye folder into " + quoted(dir)));
-    }
-    if (replacing) fs::remove_all(old, ec);
-    return {};
+        if (auto ok = io::write_png_rgb(folder->partial() / t.file, *t.image); !ok) return ok.error();
+    if (auto ok = io::write_file_atomic(folder->partial() / "eyes.json", index.dump(2) + "\n"); !ok) return ok.error();
+    return folder->publish();
 }
 
 }  // namespace headon::eyes

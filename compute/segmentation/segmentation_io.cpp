@@ -3,9 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <random>
 #include <string>
-#include <unistd.h>
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -13,6 +11,7 @@
 
 #include "compute/segmentation/space_time_grabcut.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/atomic_folder.h"
 #include "engine/io/image_io.h"
 #include "engine/io/image_probe.h"
 #include "engine/io/image_write.h"
@@ -63,12 +62,6 @@ std::string frame_name(int index) {
     char name[32];
     std::snprintf(name, sizeof(name), "%06d.png", index);
     return name;
-}
-
-std::filesystem::path sibling(const std::filesystem::path& dir, const char* what) {
-    std::random_device device;
-    return dir.parent_path() / ("." + dir.filename().string() + "." + what + "-" + std::to_string(::getpid()) + "-" +
-                                std::to_string(device() % 1000000));
 }
 
 Result<void> check_target(const std::filesystem::path& dir, bool overwrite) {
@@ -194,41 +187,22 @@ Result<void> write_mask_folder(const std::filesystem::path& dir_in, const std::v
     std::filesystem::path dir = dir_in.lexically_normal();
     if (dir.filename().empty()) dir = dir.parent_path();
     if (auto ok = check_target(dir, overwrite); !ok) return ok;
-    const std::filesystem::path partial = sibling(dir, "partial");
-    std::error_code ec;
-    std::filesystem::create_directories(partial, ec);
-    if (ec) return make_error("cannot create " + quoted(partial) + ": " + ec.message());
-    auto fail = [&](Error error) -> Result<void> {
-        std::error_code ignored;
-        std::filesystem::remove_all(partial, ignored);
-        return error;
-    };
+    auto folder = io::AtomicFolder::create(
+        dir, [&](const std::filesystem::path& existing) { return overwrite && std::filesystem::exists(existing / k_summary_file); });
+    if (!folder) return folder.error();
     nlohmann::json files = nlohmann::json::array();
     for (size_t i = 0; i < alpha.size(); ++i) {
         const std::string name = frame_name(frame_indices[i]);
         Image<uint8_t> image(alpha[i].cols, alpha[i].rows);
         for (int y = 0; y < alpha[i].rows; ++y) std::memcpy(&image.at(0, y), alpha[i].ptr<uint8_t>(y), size_t(alpha[i].cols));
-        if (auto ok = io::write_png_grey(partial / name, image); !ok) return fail(ok.error());
+        if (auto ok = io::write_png_grey(folder->partial() / name, image); !ok) return ok.error();
         files.push_back(name);
     }
     summary["frames"] = frame_indices;
     summary["files"] = files;
-    if (auto ok = io::write_file_atomic(partial / k_summary_file, summary.dump(2) + "\n"); !ok) return fail(ok.error());
-    if (auto ok = check_target(dir, overwrite); !ok) return fail(ok.error());  // may have changed meanwhile
-    std::filesystem::path old;
-    if (std::filesystem::exists(dir, ec)) {
-        old = sibling(dir, "old");
-        std::filesystem::rename(dir, old, ec);
-        if (ec) return fail(make_error("cannot move the old " + quoted(dir) + " aside: " + ec.message()));
-    }
-    std::filesystem::rename(partial, dir, ec);
-    if (ec) {
-        std::error_code ignored;
-        if (!old.empty()) std::filesystem::rename(old, dir, ignored);
-        return fail(make_error("cannot rename " + quoted(partial) + " to " + quoted(dir) + ": " + ec.message()));
-    }
-    if (!old.empty()) std::filesystem::remove_all(old, ec);
-    return {};
+    if (auto ok = io::write_file_atomic(folder->partial() / k_summary_file, summary.dump(2) + "\n"); !ok) return ok.error();
+    if (auto ok = check_target(dir, overwrite); !ok) return ok.error();  // may have changed meanwhile
+    return folder->publish();
 }
 
 Result<void> write_segmentation_picture(const std::filesystem::path& path, const std::vector<cv::Mat>& colour,
