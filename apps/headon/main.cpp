@@ -27,6 +27,7 @@ void print_usage() {
         "  fit-face --sequence BODY --proxy MESH.ply   the face model fitted to the proxy (see `headon fit-face --help`)\n"
         "  segment --sequence DIR --proxy MESH.ply --background DIR --out MASKDIR   space-time foreground masks\n"
         "  eyes --sequence EYES --proxy MESH.ply --out EYEDIR   head poses, gaze classes, eye textures (see `headon eyes --help`)\n"
+        "  transfer --proxy MESH.ply --fit FIT.json   the face model's expressions carried onto the proxy (see `headon transfer --help`)\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     if (command == "fit-face") return headon::cli::run_fit_face(args);
     if (command == "segment") return headon::cli::run_segment(args);
     if (command == "eyes") return headon::cli::run_eyes(args);
+    if (command == "transfer") return headon::cli::run_transfer(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;
