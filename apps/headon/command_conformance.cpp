@@ -16,6 +16,7 @@
 #include "compute/conformance/inputs.h"
 #include "compute/face/face_conformance.h"
 #include "compute/facefit/facefit_conformance.h"
+#include "compute/transfer/transfer_conformance.h"
 #include "compute/face/face_model_file.h"
 #include "compute/face/ict_convert.h"
 #include "compute/depth/depth_conformance.h"
@@ -77,6 +78,7 @@ int run_conformance(Args& args) {
     }
     add(face::check_face_kernels(*gpu, pool, *model));
     add(facefit::check_facefit_kernels(*gpu, pool, *model));
+    add(transfer::check_transfer_kernels(*gpu, pool, *model));
 
     int failed = 0;
     std::printf("%-48s %12s %12s %12s %-10s %s\n", "check", "max_err", "rms_err", "tolerance", "unit", "result");

@@ -83,7 +83,7 @@ std::vector<Correspondence> correspondences(const TransferSurface& s, std::span<
             const uint32_t t = s.fan_triangles[k];
             const glm::dvec3 w = closest_barycentric(p, corner(s, t, 0), corner(s, t, 1), corner(s, t, 2));
             const double d = glm::length(point_of(s, t, w) - p);
-            if (d < best_point) best_point = d, r.triangle = t, r.barycentric = w, r.distance = d;
+            if (d < best_point - HEADON_TRANSFER_TIE_M) best_point = d, r.triangle = t, r.barycentric = w, r.distance = d;
         }
         if (r.triangle == UINT32_MAX) continue;
         r.status = HEADON_TRANSFER_FOUND;

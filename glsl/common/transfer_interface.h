@@ -14,6 +14,12 @@
 #define HEADON_TRANSFER_KEPT 2u    // the closest point is within max_distance_m and the normals agree
 #define HEADON_TRANSFER_REGION 4u  // kept, on a triangle of the transfer region (its deltas are carried)
 
+// Closest points on a vertex's triangles closer than this to each other count as one: the earlier
+// triangle wins. Where the closest point is the shared vertex or edge itself every triangle there
+// gives it, and float rounding (~1e-7 m at 0.8 m) must not pick the triangle (whose normal and
+// region decide the match) differently from the double reference.
+#define HEADON_TRANSFER_TIE_M 1e-6
+
 // Surface triangle flags (the w of each triangle's uvec4).
 #define HEADON_TRANSFER_TRIANGLE_IN_REGION 1u
 

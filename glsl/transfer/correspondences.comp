@@ -97,7 +97,8 @@ void main() {
     result.pad1 = 0u;
     vec4 mask = vec4(0.0);
     if (nearest != 0xffffffffu) {
-        // The closest point on the nearest vertex's triangles; ties go to the earlier triangle.
+        // The closest point on the nearest vertex's triangles; ties (HEADON_TRANSFER_TIE_M) go to
+        // the earlier triangle.
         const uvec2 fan = fan_ranges[nearest];
         float best_point = 1e30;
         for (uint k = fan.x; k < fan.x + fan.y; ++k) {
@@ -106,11 +107,11 @@ void main() {
             const vec3 a = positions[tri.x].xyz, b = positions[tri.y].xyz, c = positions[tri.z].xyz;
             const vec3 w = closest_barycentric(p, a, b, c);
             const vec3 d = w.x * a + w.y * b + w.z * c - p;
-            const float d2 = dot(d, d);
-            if (d2 < best_point) {
-                best_point = d2;
+            const float distance = length(d);
+            if (distance < best_point - HEADON_TRANSFER_TIE_M) {
+                best_point = distance;
                 result.triangle = t;
-                result.barycentric = vec4(w, sqrt(d2));
+                result.barycentric = vec4(w, distance);
             }
         }
         if (result.triangle != 0xffffffffu) {
