@@ -3,6 +3,7 @@
 // One stage of the calibration, runnable alone (issue 9 item 4): the fitted face model's expression
 // displacements carried onto the proxy (compute/transfer), with the region masks, measured against
 // the synthetic studio's ground truth. The fit is what `headon fit-face --json` wrote for this proxy.
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -203,9 +204,18 @@ int run_transfer(Args& args) {
             json["transfer_worst_targets"].push_back({{"name", worst[k]->name}, {"mean_mm", worst[k]->mean_mm},
                                                       {"p95_mm", worst[k]->p95_mm}, {"true_mean_mm", worst[k]->true_mean_mm}});
         for (const auto& t : e.targets) json["transfer_target_error_mm"][t.name] = t.mean_mm;
-        for (const auto& d : e.deformed)
+        for (const auto& d : e.deformed) {
             json["deformed_error_mm"][d.name] = {
                 {"deformed", d.deformed_mm}, {"undeformed", d.undeformed_mm}, {"moving_vertices", d.moving_vertices}};
+            // Flat copies (deformed_jaw_open_mm, …) for checks that read top-level numbers.
+            std::string snake;
+            for (char ch : d.name) {
+                if (std::isupper(static_cast<unsigned char>(ch)) && !snake.empty() && snake.back() != '_') snake += '_';
+                snake += char(std::tolower(static_cast<unsigned char>(ch)));
+            }
+            json["deformed_" + snake + "_mm"] = d.deformed_mm;
+            json["undeformed_" + snake + "_mm"] = d.undeformed_mm;
+        }
     }
     if (mesh_out) {
         io::TriangleMesh deformed = *proxy;
