@@ -13,6 +13,7 @@
 #include "apps/headon/commands.h"
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
+#include "compute/body/body_conformance.h"
 #include "compute/conformance/inputs.h"
 #include "compute/face/face_conformance.h"
 #include "compute/facefit/facefit_conformance.h"
@@ -77,6 +78,7 @@ int run_conformance(Args& args) {
     }
     add(face::check_face_kernels(*gpu, pool, *model));
     add(facefit::check_facefit_kernels(*gpu, pool, *model));
+    add(body::check_body_kernels(*gpu, pool));  // a synthetic rig: needs no data
 
     int failed = 0;
     std::printf("%-48s %12s %12s %12s %-10s %s\n", "check", "max_err", "rms_err", "tolerance", "unit", "result");

@@ -71,6 +71,7 @@ int run_landmarks(Args& args);  // 68 facial landmarks and their NME (issue 9, i
 int run_fit_face(Args& args);   // landmarks lifted to the proxy, the face model fitted (issue 9, items 2–3)
 int run_segment(Args& args);    // space-time foreground segmentation (issue 9, item 7)
 int run_eyes(Args& args);       // eye calibration: head poses, gaze classes, eye textures (issue 9, item 8)
+int run_skeleton(Args& args);   // joints placed, skinning weights and part masks on the proxy (issue 9, item 5)
 void print_capture_devices();
 
 }  // namespace headon::cli

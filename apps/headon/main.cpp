@@ -25,6 +25,7 @@ void print_usage() {
         "  fakenect-dump --from DIR --out DUMP   Kinect frames → a fakenect recording (tests)\n"
         "  landmarks --image FILE [--truth PTS] | --faces DIR | --sequence DIR   68 face landmarks, NME\n"
         "  fit-face --sequence BODY --proxy MESH.ply   the face model fitted to the proxy (see `headon fit-face --help`)\n"
+        "  skeleton --sequence BODY --proxy MESH.ply --fit FIT.json   joints, skinning weights, part masks (see `headon skeleton --help`)\n"
         "  segment --sequence DIR --proxy MESH.ply --background DIR --out MASKDIR   space-time foreground masks\n"
         "  eyes --sequence EYES --proxy MESH.ply --out EYEDIR   head poses, gaze classes, eye textures (see `headon eyes --help`)\n"
         "\n"
@@ -52,6 +53,7 @@ int main(int argc, char** argv) {
     if (command == "fakenect-dump") return headon::cli::run_fakenect_dump(args);
     if (command == "landmarks") return headon::cli::run_landmarks(args);
     if (command == "fit-face") return headon::cli::run_fit_face(args);
+    if (command == "skeleton") return headon::cli::run_skeleton(args);
     if (command == "segment") return headon::cli::run_segment(args);
     if (command == "eyes") return headon::cli::run_eyes(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
