@@ -73,6 +73,8 @@ int run_segment(Args& args);    // space-time foreground segmentation (issue 9, 
 int run_eyes(Args& args);       // eye calibration: head poses, gaze classes, eye textures (issue 9, item 8)
 int run_transfer(Args& args);   // blendshapes and region masks carried onto the proxy (issue 9, item 4)
 int run_skeleton(Args& args);   // joints placed, skinning weights and part masks on the proxy (issue 9, item 5)
+int run_calibrate(Args& args);  // the rig bundle from the calibration recordings (issue 9, item 9)
+int run_rig(Args& args);        // `rig inspect RIGDIR`: summary and pictures of a rig bundle
 void print_capture_devices();
 
 }  // namespace headon::cli

@@ -29,6 +29,8 @@ void print_usage() {
         "  segment --sequence DIR --proxy MESH.ply --background DIR --out MASKDIR   space-time foreground masks\n"
         "  eyes --sequence EYES --proxy MESH.ply --out EYEDIR   head poses, gaze classes, eye textures (see `headon eyes --help`)\n"
         "  transfer --proxy MESH.ply --fit FIT.json   the face model's expressions carried onto the proxy (see `headon transfer --help`)\n"
+        "  calibrate --body DIR --eyes DIR --background DIR --out RIGDIR   the target actor's rig (see `headon calibrate --help`)\n"
+        "  rig inspect RIGDIR [--pictures DIR]   a rig bundle's summary and pictures\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -58,6 +60,8 @@ int main(int argc, char** argv) {
     if (command == "segment") return headon::cli::run_segment(args);
     if (command == "eyes") return headon::cli::run_eyes(args);
     if (command == "transfer") return headon::cli::run_transfer(args);
+    if (command == "calibrate") return headon::cli::run_calibrate(args);
+    if (command == "rig") return headon::cli::run_rig(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;
