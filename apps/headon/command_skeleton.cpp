@@ -162,6 +162,7 @@ int run_skeleton(Args& args) {
 
     nlohmann::json json = {
         {"joints", joints},
+        {"skinned_vertices", skinning->weights.size()},
         {"measures_m", {{"crown", m.crown}, {"chin", m.chin}, {"mouth", m.mouth}, {"neck_level", m.neck_level},
                         {"neck_width", m.neck_width}, {"shoulder_level", m.shoulder_level},
                         {"shoulder_width", m.shoulder_width}, {"neck_base_level", m.neck_base_level},

@@ -1,5 +1,6 @@
 #include "compute/body/deform_passes.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "common/body_interface.h"
@@ -40,6 +41,8 @@ Result<RigGpu> RigGpu::create(gpu::Context& context, const io::TriangleMesh& pro
         out.m_weight_data.emplace_back(weights[v], slot_bits);
     }
     for (const glm::vec3& d : morph.deltas) out.m_delta_data.emplace_back(d, 0.0f);
+    // morph.comp reads targets four at a time: zero targets up to a multiple of 4.
+    out.m_delta_data.resize(((morph.target_count() + 3) / 4) * 4 * k_count, glm::vec4(0.0f));
     if (out.m_delta_data.empty()) out.m_delta_data.emplace_back(0.0f);  // a buffer must not be empty
 
     auto make = [&](gpu::Buffer& buffer, size_t bytes, const char* what) -> Result<void> {
@@ -79,7 +82,7 @@ DeformedBuffers RigGpu::add_deformation(graph::FrameGraph& graph, const RigPose&
     }
     std::vector<float> coefficients;
     for (double c : reference::morph_coefficients(m_morph, pose)) coefficients.push_back(float(c));
-    if (coefficients.empty()) coefficients.push_back(0.0f);
+    coefficients.resize(std::max<size_t>(4, (coefficients.size() + 3) / 4 * 4), 0.0f);  // vec4s for morph.comp
     graph::BufferHandle pose_buffer = graph.upload_new_buffer(m_name + ".pose", &gpu_pose, sizeof(gpu_pose));
     graph::BufferHandle coefficient_buffer =
         graph.upload_new_buffer(m_name + ".coefficients", coefficients.data(), coefficients.size() * sizeof(float));

@@ -3,12 +3,13 @@
 # e2e.fit_face_synth writes, against the studio's skeleton; and bad input. Included from e2e.cmake.
 set_tests_properties(e2e.fit_face_synth PROPERTIES FIXTURES_SETUP face_fit_synth)
 
-# The issue's bar: the three joints' mean error ≤ 10 mm.
+# The issue's bar: the three joints' mean error ≤ 10 mm (measured 8.3 mm: torso 10.3, neck 10.2, head 4.4;
+# seeds 2, 3, 5 and 8 of the 100-frame calibrations miss it, docs/accuracy.md "Skeleton and skinning").
 headon_e2e(skeleton_synth
   COMMAND ${HEADON_TOOL} skeleton --sequence ${TSDF_SYNTH}/body --proxy ${TSDF_SYNTH}/mesh.ply
           --fit ${TSDF_SYNTH}/fit_face.json --face-model ${E2E_OUT}/face_model.glb --groundtruth
           --json ${TSDF_SYNTH}/skeleton.json --picture ${TSDF_SYNTH}/skeleton.png
-  JSON ${TSDF_SYNTH}/skeleton.json CHECKS "joint_error_mm<=10;skinning.vertices>=1000")
+  JSON ${TSDF_SYNTH}/skeleton.json CHECKS "joint_error_mm<=10;skinned_vertices>=1000")
 set_tests_properties(e2e.skeleton_synth PROPERTIES FIXTURES_REQUIRED "face_fit_synth;face_model")
 
 # Bad input: a fit file that is not there, one that is truncated, one without the pose; no --fit.
