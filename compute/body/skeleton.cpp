@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 #include <string>
 
 #include "compute/facefit/face_fit.h"
@@ -88,16 +87,16 @@ Result<SkeletonPlacement> place_skeleton(const io::TriangleMesh& proxy, const fa
         if (sections[s].width() > sections[shoulder].width()) shoulder = s;
     m.shoulder_level = sections[shoulder].level;
     m.shoulder_width = sections[shoulder].width();
-    if (m.shoulder_width < 1.5 * m.neck_width)
+    if (m.shoulder_width < params.neck_widening * m.neck_width)
         return make_error("skeleton: the proxy does not widen into shoulders below the neck (widest " +
                           mm(m.shoulder_width) + " against the neck's " + mm(m.neck_width) + ")");
     // The neck's base: where the width has grown by neck_widening.
-    const double half_way = params.neck_widening * m.neck_width;
+    const double widened = params.neck_widening * m.neck_width;
     m.neck_base_level = m.shoulder_level;
     for (size_t s = neck + 1; s <= shoulder; ++s)
-        if (sections[s].width() >= half_way) {
+        if (sections[s].width() >= widened) {
             const double w0 = sections[s - 1].width(), w1 = sections[s].width();
-            const double t = w1 > w0 ? (half_way - w0) / (w1 - w0) : 0.0;
+            const double t = w1 > w0 ? (widened - w0) / (w1 - w0) : 0.0;
             m.neck_base_level = sections[s - 1].level + t * (sections[s].level - sections[s - 1].level);
             break;
         }

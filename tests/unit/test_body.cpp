@@ -1,13 +1,16 @@
-// compute/body without a GPU: horizontal sections of a known mesh, skinning weights on a tube, and
-// the deformation reference in closed form.
+// compute/body without a GPU: horizontal sections of a known mesh, the placement rules on the face
+// model's head, skinning weights on a tube, and the deformation reference in closed form.
 #include <cmath>
 
 #include <gtest/gtest.h>
 
+#include "../unit/face_model_fixture.h"
 #include "compute/body/body_conformance.h"
 #include "compute/body/deform_reference.h"
 #include "compute/body/proxy_sections.h"
+#include "compute/body/skeleton.h"
 #include "compute/body/skin_weights.h"
+#include "compute/facefit/face_fit.h"
 
 using namespace headon;
 
@@ -128,4 +131,56 @@ TEST(BodyDeformReference, ClosedForms) {
         const uint32_t v = scene.morph.vertices[k];
         ASSERT_LT(glm::length(m.positions[v] - glm::dvec3(scene.mesh.positions[v]) - glm::dvec3(scene.morph.deltas[5 * k_count + k])), 1e-6);
     }
+}
+
+// The placement rules on the face model's own head (posed by a known transform) standing on an
+// elliptic torso; and a head alone (a head-only proxy such as Biwi's) is refused with the reason.
+TEST(BodySkeleton, JointsFollowTheRulesAndAHeadAloneIsRefused) {
+    HEADON_REQUIRE_FACE_MODEL(f);
+    const face::FaceModel& model = f->model;
+    const glm::dmat4 pose = glm::translate(glm::dmat4(1.0), glm::dvec3(0.02, -0.05, 0.8)) *
+                            glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(0.0, 1.0, 0.0));
+    const std::vector<glm::dvec3> head = facefit::posed_model(model, {}, {}, pose);
+    io::TriangleMesh proxy;
+    for (const glm::dvec3& p : head) proxy.positions.push_back(glm::vec3(p));
+    for (const char* name : {"face", "head_and_neck"}) {
+        const face::FaceRegion* r = model.region(name);
+        ASSERT_NE(r, nullptr);
+        for (uint32_t t = r->triangle_begin; t < r->triangle_end; ++t) proxy.triangles.push_back(model.triangles[t]);
+    }
+    auto alone = body::place_skeleton(proxy, model, {}, {}, pose);
+    ASSERT_FALSE(alone.ok());
+    EXPECT_NE(alone.error().reason.find("does not reach the chest"), std::string::npos) << alone.error().reason;
+
+    // A torso: an elliptic tube 44 × 22 cm from 17 to 45 cm below the head frame's origin.
+    const uint32_t base = uint32_t(proxy.positions.size()), around = 64, levels = 40;
+    for (uint32_t l = 0; l < levels; ++l)
+        for (uint32_t a = 0; a < around; ++a) {
+            const double angle = 2.0 * M_PI * double(a) / double(around);
+            const glm::dvec3 p(0.22 * std::cos(angle), 0.17 + 0.28 * double(l) / double(levels - 1), 0.01 + 0.11 * std::sin(angle));
+            proxy.positions.push_back(glm::vec3(pose * glm::dvec4(p, 1.0)));
+        }
+    for (uint32_t l = 0; l + 1 < levels; ++l)
+        for (uint32_t a = 0; a < around; ++a) {
+            const uint32_t i = base + l * around + a, j = base + l * around + (a + 1) % around;
+            proxy.triangles.emplace_back(i, j, j + around);
+            proxy.triangles.emplace_back(i, j + around, i + around);
+        }
+    auto placed = body::place_skeleton(proxy, model, {}, {}, pose);
+    ASSERT_TRUE(placed.ok()) << placed.error().reason;
+    const body::SkeletonMeasures& m = placed->measures;
+    const glm::dmat4 head_from_proxy = glm::inverse(pose);
+    auto local = [&](io::JointId j) {
+        return glm::dvec3(head_from_proxy * glm::dvec4(placed->skeleton.rest_positions[size_t(j)], 1.0));
+    };
+    const glm::dvec3 h = local(io::JointId::head), n = local(io::JointId::neck), t = local(io::JointId::torso);
+    EXPECT_NEAR(h.y, m.mouth, 1e-6);  // the mouth's level
+    EXPECT_NEAR(t.y, m.chin + (m.chin - m.crown), 1e-6);  // one head height below the chin
+    EXPECT_NEAR(m.shoulder_width, 0.44, 0.002);
+    EXPECT_GT(n.y, m.neck_level);  // below the narrowest section, above the torso
+    EXPECT_LT(n.y, 0.17);
+    EXPECT_LT(h.y, n.y);
+    EXPECT_LT(n.y, t.y);
+    for (const glm::dvec3& p : {h, n, t}) EXPECT_NEAR(p.x, 0.0, 0.005);  // the model is near-symmetric
+    EXPECT_NEAR(t.z, n.z, 1e-9);  // the torso under the neck joint
 }
