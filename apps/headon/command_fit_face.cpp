@@ -200,6 +200,15 @@ int run_fit_face(Args& args) {
         json["face_fit_full_face_mean_mm"] = e.full_face_mean_mm;
         json["face_fit_rigid_start_mean_mm"] = e.initial_face_mean_mm;
         json["face_fit_shape_mean_mm"] = e.shape_mean_mm;
+        std::printf("ground truth by region (mean / tangential / normal mm):");
+        for (const facefit::FaceRegionError& r : e.regions) {
+            std::printf(" %s %.2f/%.2f/%+.2f", r.name.c_str(), r.mean_mm, r.tangential_mm, r.normal_mm);
+            json["face_fit_regions"][r.name] = {{"vertices", r.vertices},
+                                                {"mean_mm", r.mean_mm},
+                                                {"tangential_mm", r.tangential_mm},
+                                                {"normal_mm", r.normal_mm}};
+        }
+        std::printf("\n");
         json["landmark_reproj_px"] = e.landmark_reproj_px;
         json["landmark_reproj_inner_px"] = e.landmark_reproj_inner_px;
     }

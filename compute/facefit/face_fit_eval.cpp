@@ -1,10 +1,13 @@
 #include "compute/facefit/face_fit_eval.h"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "compute/eval/trajectory_metrics.h"
+#include "compute/face/blendshape_reference.h"
 #include "compute/landmarks/landmark_eval.h"
 #include "engine/util/quoted.h"
 #include "engine/util/statistics.h"
@@ -47,6 +50,29 @@ landmarks::LandmarkPoints project_landmarks(const face::FaceModel& model, const 
     return out;
 }
 
+std::vector<std::pair<std::string, std::vector<uint32_t>>> face_error_regions(const face::FaceModel& model) {
+    const std::vector<uint32_t>& landmarks = model.landmarks.multi_pie_68;
+    const char* names[] = {"forehead", "brows", "eyes", "nose", "mouth", "jaw"};
+    auto part_of_landmark = [](size_t l) { return l <= 16 ? 5 : l <= 26 ? 1 : l <= 35 ? 3 : l <= 47 ? 2 : 4; };
+    double brow = 0;  // mean height of landmarks 17–26, model space (y down)
+    for (size_t l = 17; l <= 26; ++l) brow += double(model.neutral[landmarks[l]].y) / 10.0;
+    std::vector<std::pair<std::string, std::vector<uint32_t>>> parts;
+    for (const char* n : names) parts.emplace_back(n, std::vector<uint32_t>{});
+    const std::vector<uint32_t> narrow = model.region_vertices("narrow_face_area");
+    for (uint32_t v : narrow) {
+        const glm::vec3 p = model.neutral[v];
+        int part = 0;
+        if (!(p.y < brow - 0.01)) {
+            float best = INFINITY;
+            for (size_t l = 0; l < landmarks.size(); ++l)
+                if (const float d = glm::length(model.neutral[landmarks[l]] - p); d < best) best = d, part = part_of_landmark(l);
+        }
+        parts[size_t(part)].second.push_back(v);
+    }
+    parts.emplace_back("all", narrow);
+    return parts;
+}
+
 FaceFitErrors evaluate_face_fit(const face::FaceModel& model, const FaceFitResult& fit, const FaceFitTruth& truth,
                                 const Intrinsics& intrinsics, const glm::dmat4& camera_from_proxy) {
     const std::vector<glm::dvec3> fitted = posed_model(model, fit.identity, fit.expression, fit.model_to_proxy);
@@ -72,6 +98,20 @@ FaceFitErrors evaluate_face_fit(const face::FaceModel& model, const FaceFitResul
         e.shape_mean_mm = mean(d);
     }
     e.initial_face_mean_mm = mean(distances(start, model.region_vertices("narrow_face_area")));
+    const std::vector<glm::dvec3> normals = face::reference::vertex_normals(model, actual);
+    for (const auto& [name, vertices] : face_error_regions(model)) {
+        FaceRegionError r{.name = name, .vertices = vertices.size()};
+        for (uint32_t v : vertices) {
+            const glm::dvec3 d = 1000.0 * (fitted[v] - actual[v]);
+            const double along = glm::dot(d, normals[v]);
+            r.mean_mm += glm::length(d);
+            r.normal_mm += along;
+            r.tangential_mm += glm::length(d - along * normals[v]);
+        }
+        const double n = std::max<double>(1.0, double(vertices.size()));
+        r.mean_mm /= n, r.normal_mm /= n, r.tangential_mm /= n;
+        e.regions.push_back(r);
+    }
     const landmarks::LandmarkPoints projected = project_landmarks(model, fitted, intrinsics, camera_from_proxy);
     double all = 0, inner = 0;
     for (size_t l = 0; l < projected.size(); ++l) {

@@ -3,6 +3,8 @@
 // is the model at the actor's identity (groundtruth/actor.json) and the proxy frame's expression,
 // posed by that frame's head pose. The proxy lives in the camera of the first fused frame, so that
 // frame's head_to_camera is the true model → proxy transform.
+#include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,6 +26,20 @@ struct FaceFitTruth {
 // Errors name the file and field: no actor.json, no identity, no head_pose or landmarks_2d.
 Result<FaceFitTruth> load_face_fit_truth(const io::Sequence& sequence, size_t proxy_frame, size_t frontal_frame);
 
+// The error over one part of the narrow face area, split along the true surface: `normal_mm` is the
+// mean signed distance along the true normal (+ outside), `tangential_mm` the mean length of the rest
+// (the face slid along its own surface, which a fit to the proxy alone cannot see).
+struct FaceRegionError {
+    std::string name;
+    size_t vertices = 0;
+    double mean_mm = 0, normal_mm = 0, tangential_mm = 0;
+};
+
+// The narrow face area in parts, each vertex by its nearest of the inner landmarks 17–67 on the mean
+// face (brows, eyes, nose, mouth), "forehead" more than 1 cm above the brows, "jaw" where the nearest
+// landmark is on the contour 0–16; "all" last.
+std::vector<std::pair<std::string, std::vector<uint32_t>>> face_error_regions(const face::FaceModel& model);
+
 struct FaceFitErrors {
     double face_mean_mm = 0, face_p95_mm = 0, face_max_mm = 0;  // ICT's narrow face area, vertex to vertex
     double full_face_mean_mm = 0;                               // ICT's full face area
@@ -31,6 +47,7 @@ struct FaceFitErrors {
     double landmark_reproj_px = 0;        // all 68 fitted landmark vertices projected into the frontal frame
     double landmark_reproj_inner_px = 0;  // 17–67
     double initial_face_mean_mm = 0;      // the rigid start with the mean face, for comparison
+    std::vector<FaceRegionError> regions;  // face_error_regions, the fitted face against the truth
 };
 
 FaceFitErrors evaluate_face_fit(const face::FaceModel& model, const FaceFitResult& fit, const FaceFitTruth& truth,
