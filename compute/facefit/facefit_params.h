@@ -35,8 +35,14 @@ struct FaceFitParams {
         {.iterations = 10, .max_distance_m = 0.006f, .max_normal_angle_deg = 45, .landmark_weight = 0.0f},
     };
     // The statistical prior: identity ~ N(0, 1) and expressions near 0, E_reg = w_id Σα² + w_ex Σδ².
+    // The body calibration is a neutral face; the blendshapes are there to absorb a small departure
+    // from it (paper §4.3), not to shape the face. At w_ex = 5 a blendshape at 0.2 cost 0.2, less than
+    // one σ of one identity mode, so the 53 blendshapes acted as 53 more shape modes and took over
+    // part of the identity: neutral actors ended with Σδ = 2.4–4.4 and the shape error grew
+    // tangentially (docs/accuracy.md, "Face fit"). 500 (σ_δ ≈ 0.045 on the identity's scale) leaves
+    // Σδ ≈ 0.2–0.4; chosen among 5 / 50 / 100 / 500 on actors 1–5, checked on actors 7, 8, 11, 12.
     float identity_weight = 1.0f;
-    float expression_weight = 5.0f;
+    float expression_weight = 500.0f;
     float lambda_initial = 1e-3f;
     // Every dense_stride-th vertex of the fitting set is a dense constraint: the ICT face has ~2 mm
     // between vertices, the proxy's marching cubes ~4 mm, so every third one still samples the proxy

@@ -53,11 +53,14 @@ TEST_F(FaceFitKernels, FitRecoversAKnownFace) {
         // dense term throughout (the defaults trust dlib's points only for the start), nothing needs a
         // robust weight, and point-to-plane dominates, as the proxy's vertices are the answer's
         // vertices and a strong point-to-point pull to the nearest one snaps the face onto its
-        // neighbours (the defaults give 1.3 mm here; docs/accuracy.md, "Face fit").
+        // neighbours (the defaults give 1.3 mm here; docs/accuracy.md, "Face fit"). The scene's face
+        // is not neutral (random expressions × 0.3), while the defaults' expression prior assumes
+        // the neutral face of a body calibration (0.59 mm here with it), so the prior is the weak one.
         facefit::FaceFitParams params;
         for (facefit::FitStage& stage : params.stages)
             stage.point_weight = 0.1f, stage.robust_scale_m = 0.0f, stage.landmark_weight = 5.0f;
         params.stages.front().landmark_weight = 20.0f;
+        params.expression_weight = 5.0f;
         facefit::add_face_fit(g, model, buffers, scene.problem, problem, solve, params);
         g.add_readback("readback.state", solve.state, [&](const std::byte* data, size_t size) {
             ASSERT_EQ(size, sizeof(state));
