@@ -4,7 +4,8 @@
 set_tests_properties(e2e.reconstruct_synth PROPERTIES FIXTURES_SETUP tsdf_proxy)
 
 # The issue's bars (face ≤ 2 mm mean over the narrow face area, landmarks ≤ 2 px in the frontal frame;
-# measured 1.77 mm and 0.59 px, 51 landmarks lifted, 17 accepted LM steps).
+# measured 1.26 mm and 0.39 px, 51 landmarks lifted, 19 accepted LM steps; 1.77 mm, 0.59 px with the
+# expression prior at 5).
 headon_e2e(fit_face_synth
   COMMAND ${HEADON_TOOL} fit-face --sequence ${TSDF_SYNTH}/body --proxy ${TSDF_SYNTH}/mesh.ply
           --face-model ${E2E_OUT}/face_model.glb --groundtruth --json ${TSDF_SYNTH}/fit_face.json
