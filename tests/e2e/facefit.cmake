@@ -35,14 +35,17 @@ headon_e2e(fit_face_other_sequence EXPECT_FAIL 1 EXPECT_OUTPUT "has no pose at a
 set_tests_properties(e2e.fit_face_other_sequence PROPERTIES FIXTURES_REQUIRED tsdf_synth)
 
 # Real data: the five Biwi frames' proxy (e2e.reconstruct_biwi), fitted and pictured. No shape ground
-# truth exists for it; the checks are that the landmarks land on the proxy and the fit keeps most of
-# the face on it (measured: 50 lifted, 1,026 of 2,406 dense constraints kept; Biwi's depth_to_color is
-# unknown, so the colour camera is taken as the depth camera and the landmarks land ~8 mm off).
+# truth exists for it; the checks are that the landmarks land on the proxy and the fit keeps a good
+# part of the face on it (measured: 50 lifted, 959 of 2,406 dense constraints kept; Biwi's
+# depth_to_color is unknown, so the colour camera is taken as the depth camera and the landmarks land
+# ~8 mm off). The guard moved from 1,000 to 900 with the expression prior's change 5 → 500 (which
+# brought every synthetic actor under 2 mm, docs/accuracy.md "Face fit"): the firmer prior holds the
+# calibration's neutral face, and this real face, fitted from landmarks 8 mm off, kept 1,026 before.
 set_tests_properties(e2e.reconstruct_biwi PROPERTIES FIXTURES_SETUP biwi_mesh)
 headon_e2e(fit_face_biwi
   COMMAND ${HEADON_TOOL} fit-face --sequence ${E2E_OUT}/biwi_sequence --proxy ${E2E_OUT}/biwi_mesh.ply
           --face-model ${E2E_OUT}/face_model.glb --json ${FIT_FACE_OUT}/biwi.json --picture ${FIT_FACE_OUT}/biwi.png
-  JSON ${FIT_FACE_OUT}/biwi.json CHECKS "landmarks_lifted>=40;dense_kept>=1000;failed_solves<=0")
+  JSON ${FIT_FACE_OUT}/biwi.json CHECKS "landmarks_lifted>=40;dense_kept>=900;failed_solves<=0")
 set_tests_properties(e2e.fit_face_biwi PROPERTIES FIXTURES_REQUIRED "biwi_mesh;face_model")
 headon_e2e(fit_face_bad_stride EXPECT_FAIL 2 EXPECT_OUTPUT "--stride"
   COMMAND ${HEADON_TOOL} fit-face --sequence ${TSDF_SYNTH}/body --proxy ${TSDF_SYNTH}/mesh.ply --stride 0)
