@@ -116,7 +116,9 @@ int run_calibrate(Args& args) {
     std::printf("blendshapes   %zu moving vertices\n", r["transfer"]["moving_vertices"].get<size_t>());
     std::printf("eyes          %zu classes from %zu frames\n", r["eyes"]["classes"].get<size_t>(), r["eyes"]["frames"].get<size_t>());
     std::printf("seconds      ");
-    for (const auto& [stage, s] : r["seconds"].items()) std::printf(" %s %.1f", stage.c_str(), s.get<double>());
+    for (const char* stage : {"fusion", "eyes", "landmarks", "face_fit", "transfer", "skeleton", "skinning", "refinement",
+                              "segmentation", "write", "total"})
+        if (r["seconds"].contains(stage)) std::printf(" %s %.1f", stage, r["seconds"][stage].get<double>());
     std::printf("\n");
     if (r.contains("groundtruth")) print_figures(r["groundtruth"]);
     if (json_path) {
