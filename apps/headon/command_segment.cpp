@@ -124,8 +124,8 @@ int run_segment(Args& args) {
     nlohmann::json summary = {{"sequence", *sequence_dir},
                               {"proxy", *proxy_path},
                               {"background", *background_dir},
-                              {"method", params.space_time ? "space-time GrabCut (t, x, y slices, majority)" : "per-frame GrabCut"},
-                              {"alpha", params.space_time ? "255 x the mean of the t-, x- and y-slice labels; mask = alpha >= 128"
+                              {"method", params.space_time ? "space-time GrabCut (t, x, y slices, union)" : "per-frame GrabCut"},
+                              {"alpha", params.space_time ? "0 where no slice labels the pixel foreground, else 128 / 192 / 255 for 1 / 2 / 3 of the t-, x- and y-slices; mask = alpha >= 128"
                                                           : "255 where GrabCut labels the pixel foreground"},
                               {"depth_used", loaded->depth_used},
                               {"roi", {roi.x, roi.y, roi.width, roi.height}},

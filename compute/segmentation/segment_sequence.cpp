@@ -107,7 +107,7 @@ Result<SegmentationResult> segment_sequence(gpu::Context& context, graph::Transi
     start = std::chrono::steady_clock::now();
     std::vector<const std::vector<cv::Mat>*> votes;
     for (int a = 0; a < axis_count; ++a) votes.push_back(&labels[a]);
-    const std::vector<cv::Mat> alpha_roi = consolidate(votes, params.space_time ? params.consolidation_radius : 0);
+    const std::vector<cv::Mat> alpha_roi = consolidate(votes);
     for (size_t i = 0; i < n; ++i) {
         cv::Mat alpha = cv::Mat::zeros(frame_rect.size(), CV_8U), per_frame = cv::Mat::zeros(frame_rect.size(), CV_8U);
         alpha_roi[i].copyTo(alpha(roi));

@@ -6,7 +6,7 @@
 //                subtraction in the band between them (trimap.h)
 //   3. grabcut   OpenCV GrabCut on the t-, x- and y-slices of the space-time volume inside one region
 //                of interest around the projected proxy (space_time_grabcut.h)
-//   4. consolidate  the three labelings averaged into one alpha per frame, the mask their majority
+//   4. consolidate  the three labelings into one alpha per frame, the mask their union (space_time_grabcut.h says why)
 // The t-slice labels are per-frame GrabCut, returned too as the comparison.
 #include <functional>
 #include <memory>
@@ -39,7 +39,7 @@ struct StageSeconds {
 };
 
 struct SegmentationResult {
-    std::vector<cv::Mat> alpha;      // CV_8U per frame, full size: 255 × the mean of the labelings
+    std::vector<cv::Mat> alpha;      // CV_8U per frame, full size: the consolidation (mask = alpha ≥ 128)
     std::vector<cv::Mat> per_frame;  // CV_8U 0/255: GrabCut on each frame alone (the t-slices)
     std::vector<cv::Mat> initial;    // CV_8U 0/255: the proxy's coverage
     std::vector<cv::Mat> trimap;     // CV_8U 0/255: the trimap's foreground (sure + probable), before GrabCut

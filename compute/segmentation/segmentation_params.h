@@ -31,13 +31,6 @@ struct SegmentationParams {
     // The region of interest: the bounding box of every frame's dilated proxy, grown by this.
     // Outside it everything is background and no slice is cut there.
     int roi_margin_px = 8;
-    // Consolidation: the mean of the labelings is averaged over a (2r+1)³ space-time box before the
-    // alpha ≥ ½ threshold. Each x- (y-) slice is cut on its own, so neighbouring columns (rows)
-    // disagree at a boundary parallel to them; r = 1 makes each pixel's vote include its
-    // neighbouring slices of every axis, the smallest neighbourhood that does. Off (0) by default:
-    // at ~2° of turn per frame a 3-frame average shifts moving boundaries (the one measurement
-    // made, on seed 1, ran with a since-fixed bug in the averaging and is void).
-    int consolidation_radius = 0;
     // Run GrabCut on the x- and y-slices of the space-time volume (false: the t-slices alone, i.e.
     // per-frame GrabCut, the comparison figure).
     bool space_time = true;

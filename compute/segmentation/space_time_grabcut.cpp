@@ -1,7 +1,6 @@
 #include "compute/segmentation/space_time_grabcut.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include <opencv2/imgproc.hpp>
 
@@ -51,29 +50,20 @@ AxisRun grabcut_axis(const std::vector<cv::Mat>& colour, const std::vector<cv::M
     return run;
 }
 
-std::vector<cv::Mat> consolidate(const std::vector<const std::vector<cv::Mat>*>& labelings, int radius) {
+std::vector<cv::Mat> consolidate(const std::vector<const std::vector<cv::Mat>*>& labelings) {
     std::vector<cv::Mat> alpha;
     if (labelings.empty()) return alpha;
-    const int frames = int(labelings[0]->size());
-    // The mean label per pixel, as float in [0, 1].
-    std::vector<cv::Mat> mean_label(static_cast<size_t>(frames));
-    for (int t = 0; t < frames; ++t) {
-        mean_label[size_t(t)] = cv::Mat::zeros((*labelings[0])[size_t(t)].size(), CV_32F);
-        for (const auto* labels : labelings) cv::accumulate((*labels)[size_t(t)], mean_label[size_t(t)]);
-        mean_label[size_t(t)] /= double(labelings.size());
-    }
-    for (int t = 0; t < frames; ++t) {
-        // Into a fresh image: blurring into mean_label[t] would feed this frame's average into the next's.
-        cv::Mat value = radius > 0 ? cv::Mat() : mean_label[size_t(t)];
-        if (radius > 0) {
-            cv::Mat sum = cv::Mat::zeros(mean_label[size_t(t)].size(), CV_32F);
-            int count = 0;
-            for (int u = std::max(0, t - radius); u <= std::min(frames - 1, t + radius); ++u, ++count) sum += mean_label[size_t(u)];
-            cv::blur(sum / double(count), value, cv::Size(2 * radius + 1, 2 * radius + 1), cv::Point(-1, -1),
-                     cv::BORDER_REPLICATE);
-        }
+    const size_t frames = labelings[0]->size();
+    const int m = int(labelings.size());
+    // alpha by the count of foreground votes k = 0 … m.
+    cv::Mat level(1, 256, CV_8U, cv::Scalar(255));
+    level.at<uchar>(0) = 0;
+    for (int k = 1; k <= m && m > 1; ++k) level.at<uchar>(k) = cv::saturate_cast<uchar>(128.0 + 127.0 * (k - 1) / (m - 1));
+    for (size_t t = 0; t < frames; ++t) {
+        cv::Mat votes = cv::Mat::zeros((*labelings[0])[t].size(), CV_8U);
+        for (const auto* labels : labelings) votes += (*labels)[t];
         cv::Mat out;
-        value.convertTo(out, CV_8U, 255.0);  // saturate_cast rounds to nearest
+        cv::LUT(votes, level, out);
         alpha.push_back(out);
     }
     return alpha;

@@ -30,12 +30,21 @@ struct AxisRun {
 AxisRun grabcut_axis(const std::vector<cv::Mat>& colour, const std::vector<cv::Mat>& trimap, SliceAxis axis,
                      int iterations, const std::function<void(int, int)>& progress = {});
 
-// The consolidated alpha of each frame (CV_8U): 255 × the mean of the labelings (0/1 each), rounded;
-// with the three axes and radius 0 a pixel is 0, 85, 170 or 255 and the mask (alpha ≥ 128) is their
-// majority vote.
-// `radius` > 0: the mean is first averaged over a (2·radius+1)³ box in (t, y, x) (clamped at the
-// volume's ends), so the alpha takes any value in 0…255.
-std::vector<cv::Mat> consolidate(const std::vector<const std::vector<cv::Mat>*>& labelings, int radius = 0);
+// The consolidated alpha of each frame (CV_8U) from m labelings (0/1 each) of the same pixels:
+// 0 where none says foreground, else 128 + 127 · (k − 1) / (m − 1) rounded, k of them saying so
+// (255 when m = 1). The mask (alpha ≥ 128) is their union; the level says how many agree.
+// Why the union and not the majority: the errors that survive each slice's cut are one-sided —
+// actor pixels left background (measured on seeds 1, 2, 5: 6,004 / 706 / 251 missed against 3 / 6 / 0
+// extra pixels for per-frame GrabCut). A band pixel of the wall's colour is pulled to background by
+// the colour models whatever the trimap said, so a false "differs from the empty scene" is undone;
+// an actor pixel in a colour of the wall (camouflage, where depth drops out at grazing angles) is
+// pulled the same way, and only its context can keep it foreground. That context is what the
+// three slices do not share (the frame's 2-D neighbourhood, one column over time, one row over
+// time), so their misses fall on different pixels and the union keeps what any of them recovers
+// (docs/accuracy.md, "Segmentation"). Sure labels are the same in every labeling (GrabCut keeps
+// them), so only the band is decided here. Where the scene itself changes (a shadow on the wall)
+// a slice's false foreground would be kept too: not measured, the studio has none.
+std::vector<cv::Mat> consolidate(const std::vector<const std::vector<cv::Mat>*>& labelings);
 
 // alpha ≥ 128 → 255, else 0.
 cv::Mat alpha_mask(const cv::Mat& alpha);

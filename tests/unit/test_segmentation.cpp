@@ -187,28 +187,26 @@ TEST(SegGrabCut, FindsATwoColourSquareFromAGenerousTrimap) {
     EXPECT_FALSE(ran);
 }
 
-TEST(SegConsolidate, MajorityOfThreeLabelingsAndTheAlphaLevels) {
-    const cv::Mat zero = cv::Mat::zeros(1, 4, CV_8U);
+TEST(SegConsolidate, UnionOfThreeLabelingsAndTheAlphaLevels) {
+    const cv::Mat zero = cv::Mat::zeros(1, 5, CV_8U);
     cv::Mat t = zero.clone(), x = zero.clone(), y = zero.clone();
-    t.at<uchar>(0, 1) = 1;                           // one vote
-    t.at<uchar>(0, 2) = x.at<uchar>(0, 2) = 1;       // two votes
-    t.at<uchar>(0, 3) = x.at<uchar>(0, 3) = y.at<uchar>(0, 3) = 1;  // three
+    t.at<uchar>(0, 1) = 1;                           // one vote, from the t-slice
+    y.at<uchar>(0, 2) = 1;                           // one vote, from a y-slice
+    t.at<uchar>(0, 3) = x.at<uchar>(0, 3) = 1;       // two votes
+    t.at<uchar>(0, 4) = x.at<uchar>(0, 4) = y.at<uchar>(0, 4) = 1;  // three
     const std::vector<cv::Mat> ts{t}, xs{x}, ys{y};
     const std::vector<cv::Mat> alpha = consolidate({&ts, &xs, &ys});
     ASSERT_EQ(alpha.size(), 1u);
     EXPECT_EQ(alpha[0].at<uchar>(0, 0), 0);
-    EXPECT_EQ(alpha[0].at<uchar>(0, 1), 85);
-    EXPECT_EQ(alpha[0].at<uchar>(0, 2), 170);
-    EXPECT_EQ(alpha[0].at<uchar>(0, 3), 255);
+    EXPECT_EQ(alpha[0].at<uchar>(0, 1), 128);
+    EXPECT_EQ(alpha[0].at<uchar>(0, 2), 128);
+    EXPECT_EQ(alpha[0].at<uchar>(0, 3), 192);  // 128 + 127 / 2, rounded
+    EXPECT_EQ(alpha[0].at<uchar>(0, 4), 255);
     const cv::Mat mask = alpha_mask(alpha[0]);
-    EXPECT_EQ(mask.at<uchar>(0, 1), 0);
-    EXPECT_EQ(mask.at<uchar>(0, 2), 255);
-    // A space-time box of radius 1 over three frames: a single labelled pixel in the middle frame
-    // spreads to 255/27 over its 3×3×3 neighbourhood; the first frame's box is clamped to the two
-    // frames present, so it gets 255/18.
-    std::vector<cv::Mat> frames{cv::Mat::zeros(3, 3, CV_8U), cv::Mat::zeros(3, 3, CV_8U), cv::Mat::zeros(3, 3, CV_8U)};
-    frames[1].at<uchar>(1, 1) = 1;
-    const std::vector<cv::Mat> box = consolidate({&frames}, 1);
-    EXPECT_EQ(box[1].at<uchar>(1, 1), 9);  // round(255 / 27)
-    EXPECT_EQ(box[0].at<uchar>(0, 0), 14);  // round(255 / 18)
+    EXPECT_EQ(mask.at<uchar>(0, 0), 0);
+    for (int c = 1; c < 5; ++c) EXPECT_EQ(mask.at<uchar>(0, c), 255) << c;
+    // One labeling (per-frame GrabCut): its own labels, 0 or 255.
+    const std::vector<cv::Mat> single = consolidate({&ys});
+    EXPECT_EQ(single[0].at<uchar>(0, 1), 0);
+    EXPECT_EQ(single[0].at<uchar>(0, 2), 255);
 }
