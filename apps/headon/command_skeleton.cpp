@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -18,6 +17,7 @@
 #include "compute/body/skeleton_eval.h"
 #include "compute/body/skeleton_picture.h"
 #include "compute/body/skin_weights.h"
+#include "compute/facefit/fit_file.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/image_write.h"
 #include "engine/io/mesh_file.h"
@@ -41,35 +41,6 @@ void print_skeleton_help() {
         "  --json FILE         joints, measurements, weight statistics and, with --groundtruth, joint_error_mm\n"
         "  --picture FILE.png  the weights in false colour (torso red, neck green, head blue) over the frontal\n"
         "                      frame, the joints white, the true joints (with --groundtruth) as yellow rings");
-}
-
-struct FitFile {
-    glm::dmat4 model_to_proxy{1.0};
-    std::vector<double> identity, expression;
-    size_t frontal_frame = 0;
-};
-
-Result<FitFile> read_fit(const std::filesystem::path& path) {
-    std::ifstream in(path);
-    if (!in) return make_error("cannot read the fit " + quoted(path));
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) return make_error(quoted(path) + " is not a JSON object (truncated?)");
-    FitFile fit;
-    if (!j.contains("model_to_proxy")) return make_error(quoted(path) + " has no 'model_to_proxy'");
-    auto pose = io::parse_rigid_rows(j["model_to_proxy"], path, "model_to_proxy");
-    if (!pose) return pose.error();
-    fit.model_to_proxy = *pose;
-    for (const char* field : {"identity", "expression"}) {
-        const nlohmann::json& a = j.value(field, nlohmann::json());
-        if (!a.is_array()) return make_error(quoted(path) + " has no '" + field + "' array");
-        for (const nlohmann::json& x : a)
-            if (!x.is_number()) return make_error(quoted(path) + " '" + field + "' holds a value that is not a number");
-        (std::string(field) == "identity" ? fit.identity : fit.expression) = a.get<std::vector<double>>();
-    }
-    if (!j.contains("frontal_frame") || !j["frontal_frame"].is_number_unsigned())
-        return make_error(quoted(path) + " has no 'frontal_frame'");
-    fit.frontal_frame = j["frontal_frame"].get<size_t>();
-    return fit;
 }
 
 nlohmann::json point_json(const glm::dvec3& p) { return {p.x, p.y, p.z}; }
@@ -112,10 +83,15 @@ int run_skeleton(Args& args) {
     const std::filesystem::path poses_path = std::filesystem::path(*proxy_path).replace_extension(".poses.txt");
     auto poses = io::read_tum_trajectory(poses_path);
     if (!poses) return fail(poses.error().reason);
-    auto fit = read_fit(*fit_path);
-    if (!fit) return fail(fit.error().reason);
-    if (fit->frontal_frame >= sequence->frames.size())
-        return fail(quoted(std::filesystem::path(*fit_path)) + " names frontal frame " + std::to_string(fit->frontal_frame) +
+    auto model = load_or_convert_face_model(face_model_path, ict, "skeleton");
+    if (!model) return fail(model.error().reason);
+    auto fit_file = facefit::read_face_fit(*fit_path, *model);
+    if (!fit_file) return fail(fit_file.error().reason);
+    if (!fit_file->frontal_frame) return fail("face fit " + quoted(std::filesystem::path(*fit_path)) + " has no 'frontal_frame'");
+    const facefit::FaceFitResult* fit = &fit_file->fit;
+    const size_t frontal_frame = *fit_file->frontal_frame;
+    if (frontal_frame >= sequence->frames.size())
+        return fail(quoted(std::filesystem::path(*fit_path)) + " names frontal frame " + std::to_string(frontal_frame) +
                     ", beyond the " + std::to_string(sequence->frames.size()) + " frames of " +
                     headon::quoted(std::filesystem::path(*sequence_dir)));
     // Pose k (the depth camera's, the proxy's frame) belongs to the sequence frame with its timestamp.
@@ -129,8 +105,6 @@ int run_skeleton(Args& args) {
     if (proxy_frame == sequence->frames.size())
         return fail(quoted(poses_path) + " has no pose at a timestamp of " + headon::quoted(std::filesystem::path(*sequence_dir)) +
                     ": the proxy was fused from another sequence");
-    auto model = load_or_convert_face_model(face_model_path, ict, "skeleton");
-    if (!model) return fail(model.error().reason);
 
     const auto place_start = std::chrono::steady_clock::now();
     auto placed = body::place_skeleton(*proxy, *model, fit->identity, fit->expression, fit->model_to_proxy);
@@ -187,14 +161,14 @@ int run_skeleton(Args& args) {
         json["true_joints"] = true_joints;
     }
     if (picture_path) {
-        if (!sequence->info.color || !sequence->info.color->calibration || !proxy_from_camera[fit->frontal_frame])
-            return fail("--picture: the frontal frame " + std::to_string(fit->frontal_frame) +
+        if (!sequence->info.color || !sequence->info.color->calibration || !proxy_from_camera[frontal_frame])
+            return fail("--picture: the frontal frame " + std::to_string(frontal_frame) +
                         " has no proxy pose or the sequence no calibrated colour stream");
         glm::dmat4 color_to_depth(1.0);
         if (sequence->info.depth_to_color) color_to_depth = glm::inverse(*sequence->info.depth_to_color);
-        auto frame = io::read_frame(*sequence, fit->frontal_frame, {.color = true, .depth = false});
+        auto frame = io::read_frame(*sequence, frontal_frame, {.color = true, .depth = false});
         if (!frame) return fail(frame.error().reason);
-        const glm::dmat4 camera_from_proxy = glm::inverse(*proxy_from_camera[fit->frontal_frame] * color_to_depth);
+        const glm::dmat4 camera_from_proxy = glm::inverse(*proxy_from_camera[frontal_frame] * color_to_depth);
         if (auto ok = io::write_png_rgb(*picture_path, body::skeleton_picture(frame->color, *proxy, skinning->weights,
                                                                               placed->skeleton, truth,
                                                                               sequence->info.color->calibration->pinhole,

@@ -15,7 +15,7 @@
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
 #include "compute/facefit/face_fit_eval.h"
-#include "compute/transfer/fit_file.h"
+#include "compute/facefit/fit_file.h"
 #include "compute/transfer/transfer.h"
 #include "compute/transfer/transfer_eval.h"
 #include "engine/io/atomic_file.h"
@@ -134,8 +134,9 @@ int run_transfer(Args& args) {
     }
     auto model = load_or_convert_face_model(face_model_path, ict, "transfer");
     if (!model) return fail(model.error().reason);
-    auto fit = transfer::read_face_fit(*fit_path, *model);
-    if (!fit) return fail(fit.error().reason);
+    auto fit_file = facefit::read_face_fit(*fit_path, *model);
+    if (!fit_file) return fail(fit_file.error().reason);
+    const facefit::FaceFitResult* fit = &fit_file->fit;
     auto weights = parse_expression(expression_text, *model, fit->expression);
     if (!weights) {
         std::fprintf(stderr, "headon transfer: %s\n", weights.error().reason.c_str());

@@ -17,7 +17,7 @@ set(SKELETON_OUT ${E2E_OUT}/skeleton)
 file(MAKE_DIRECTORY ${SKELETON_OUT})
 file(WRITE ${SKELETON_OUT}/truncated.json "{\"model_to_proxy\": [[1, 0, 0, 0], [0, 1")
 file(WRITE ${SKELETON_OUT}/no_pose.json "{\"identity\": [], \"expression\": [], \"frontal_frame\": 0}")
-headon_e2e(skeleton_missing_fit EXPECT_FAIL 1 EXPECT_OUTPUT "cannot read the fit '[^']*/no_such_fit.json'"
+headon_e2e(skeleton_missing_fit EXPECT_FAIL 1 EXPECT_OUTPUT "face fit '[^']*/no_such_fit.json' does not exist"
   COMMAND ${HEADON_TOOL} skeleton --sequence ${TSDF_SYNTH}/body --proxy ${TSDF_SYNTH}/mesh.ply
           --fit ${SKELETON_OUT}/no_such_fit.json --face-model ${E2E_OUT}/face_model.glb --json ${SKELETON_OUT}/missing.json)
 headon_e2e(skeleton_truncated_fit EXPECT_FAIL 1 EXPECT_OUTPUT "'[^']*/truncated.json' is not a JSON object"

@@ -9,7 +9,7 @@
 #include "common/transfer_interface.h"
 #include "compute/face/blendshape_reference.h"
 #include "compute/transfer/feathering.h"
-#include "compute/transfer/fit_file.h"
+#include "compute/facefit/fit_file.h"
 #include "compute/transfer/model_masks.h"
 #include "compute/transfer/transfer.h"
 #include "compute/transfer/transfer_reference.h"
@@ -161,16 +161,22 @@ TEST(TransferFitFile, ErrorsNameTheFileAndTheField) {
         return p;
     };
     const std::string pose = R"("model_to_proxy": [[1,0,0,0],[0,1,0,0],[0,0,1,0.5],[0,0,0,1]])";
-    auto good = transfer::read_face_fit(write("good.json", "{" + pose + R"(, "identity": [0.5, -1], "expression": [0.25]})"), model);
+    auto good = facefit::read_face_fit(write("good.json", "{" + pose + R"(, "identity": [0.5, -1], "expression": [0.25]})"), model);
     ASSERT_TRUE(good.ok()) << good.error().reason;
-    EXPECT_EQ(good->identity, (std::vector<double>{0.5, -1}));
-    EXPECT_EQ(good->model_to_proxy[3][2], 0.5);
+    EXPECT_EQ(good->fit.identity, (std::vector<double>{0.5, -1}));
+    EXPECT_EQ(good->fit.model_to_proxy[3][2], 0.5);
+    EXPECT_FALSE(good->frontal_frame);
+    auto framed = facefit::read_face_fit(write("framed.json", "{" + pose + R"(, "identity": [0.5, -1], "expression": [0.25], "frontal_frame": 7})"), model);
+    ASSERT_TRUE(framed.ok()) << framed.error().reason;
+    EXPECT_EQ(framed->frontal_frame, 7u);
     auto reason = [&](const std::string& name, const std::string& text) {
-        auto r = transfer::read_face_fit(write(name, text), model);
+        auto r = facefit::read_face_fit(write(name, text), model);
         return r.ok() ? std::string("accepted") : r.error().reason;
     };
-    EXPECT_NE(transfer::read_face_fit(dir.path() / "none.json", model).error().reason.find("none.json' does not exist"), std::string::npos);
+    EXPECT_NE(facefit::read_face_fit(dir.path() / "none.json", model).error().reason.find("none.json' does not exist"), std::string::npos);
     EXPECT_NE(reason("cut.json", "{" + pose).find("not a JSON object"), std::string::npos);
+    EXPECT_NE(reason("frame.json", "{" + pose + R"(, "identity": [0, 0], "expression": [0], "frontal_frame": -1})").find("frontal_frame"),
+              std::string::npos);
     EXPECT_NE(reason("count.json", "{" + pose + R"(, "identity": [0.5], "expression": [0.25]})").find("'identity' has 1 values"),
               std::string::npos);
     EXPECT_NE(reason("nopose.json", R"({"identity": [0, 0], "expression": [0]})").find("model_to_proxy"), std::string::npos);

@@ -1,4 +1,4 @@
-#include "compute/transfer/fit_file.h"
+#include "compute/facefit/fit_file.h"
 
 #include <cmath>
 #include <fstream>
@@ -8,7 +8,7 @@
 #include "engine/io/sequence_json.h"
 #include "engine/util/quoted.h"
 
-namespace headon::transfer {
+namespace headon::facefit {
 
 namespace {
 
@@ -29,7 +29,7 @@ Result<std::vector<double>> coefficients(const nlohmann::json& json, const std::
 
 }  // namespace
 
-Result<facefit::FaceFitResult> read_face_fit(const std::filesystem::path& path, const face::FaceModel& model) {
+Result<FaceFitFile> read_face_fit(const std::filesystem::path& path, const face::FaceModel& model) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) return make_error("face fit " + quoted(path) + " does not exist");
     std::ifstream in(path);
@@ -44,11 +44,17 @@ Result<facefit::FaceFitResult> read_face_fit(const std::filesystem::path& path, 
     if (!identity) return identity.error();
     auto expression = coefficients(json, path, "expression", model.expression_count);
     if (!expression) return expression.error();
-    facefit::FaceFitResult fit;
+    FaceFitFile file;
+    FaceFitResult& fit = file.fit;
     fit.model_to_proxy = fit.initial_model_to_proxy = *pose;
     fit.identity = std::move(*identity);
     fit.expression = std::move(*expression);
-    return fit;
+    if (json.contains("frontal_frame")) {
+        if (!json["frontal_frame"].is_number_unsigned())
+            return make_error("face fit " + quoted(path) + ": 'frontal_frame' is not a frame index");
+        file.frontal_frame = json["frontal_frame"].get<size_t>();
+    }
+    return file;
 }
 
-}  // namespace headon::transfer
+}  // namespace headon::facefit
