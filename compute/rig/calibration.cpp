@@ -94,6 +94,28 @@ Image<uint8_t> to_image(const cv::Mat& alpha) {
     return image;
 }
 
+Image<glm::u8vec3> to_rgb_image(const cv::Mat& rgb) {
+    Image<glm::u8vec3> image(rgb.cols, rgb.rows);
+    for (int y = 0; y < rgb.rows; ++y)
+        for (int x = 0; x < rgb.cols; ++x) {
+            const cv::Vec3b c = rgb.at<cv::Vec3b>(y, x);
+            image.pixels[size_t(y) * size_t(rgb.cols) + size_t(x)] = glm::u8vec3(c[0], c[1], c[2]);
+        }
+    return image;
+}
+
+// What the body recording knows of its first frame (synthetic or annotated input), so that
+// evaluations can relate other recordings of the same person to the proxy space; null without.
+nlohmann::json groundtruth_rest(const io::Sequence& body, size_t frame) {
+    const io::FrameGroundTruth& truth = io::frame_groundtruth(body, frame);
+    if (!truth.head_pose || !truth.head_pose->head_to_camera || truth.head_pose->camera != "depth") return nullptr;
+    nlohmann::json rest = {{"frame", frame}, {"camera", "depth"}, {"head_to_camera", io::rigid_rows_json(*truth.head_pose->head_to_camera)}};
+    auto torso = truth.extra.find("torso_pose");
+    if (torso != truth.extra.end() && torso->contains("torso_to_camera") && torso->value("camera", "") == "depth")
+        rest["torso_to_camera"] = (*torso)["torso_to_camera"];
+    return rest;
+}
+
 nlohmann::json landmarks_json(const landmarks::LandmarkPoints& points) {
     nlohmann::json out = nlohmann::json::array();
     for (const auto& p : points) out.push_back({p.x, p.y});
@@ -288,6 +310,8 @@ Result<nlohmann::json> calibrate_rig(gpu::Context& context, const face::FaceMode
         alphas.push_back(to_image(segmented->alpha[i]));
     }
     for (const Image<uint8_t>& a : alphas) bundle.alphas.push_back(&a);
+    const Image<glm::u8vec3> background_plate = to_rgb_image(loaded->input.background.colour);
+    bundle.background = &background_plate;
     bundle.write_eyes = [&](const fs::path& dir) { return eyes::write_eye_calibration(dir, *eye_calibration, params.eyes.grid); };
     bundle.info = {{"color_camera", camera_json(in.colour)},
                    {"depth_camera", camera_json(in.depth)},
@@ -299,6 +323,7 @@ Result<nlohmann::json> calibrate_rig(gpu::Context& context, const face::FaceMode
                                    {"landmarks", detector.name()}}},
                    {"stages", report},
                    {"seconds", seconds}};
+    if (nlohmann::json rest = groundtruth_rest(in.body, size_t(ids.front())); !rest.is_null()) bundle.info["groundtruth_rest"] = rest;
     if (auto ok = io::write_rig_bundle(out, bundle, [&](size_t done, size_t total) { report_progress("write", done, total); }); !ok)
         return ok.error();
     seconds["write"] = seconds_since(stage_start);

@@ -33,6 +33,7 @@ Result<nlohmann::json> read_json(const fs::path& path) {
 
 Result<void> write_rig_bundle(const fs::path& dir, const RigBundleWrite& bundle, const RigWriteProgress& progress) {
     if (bundle.alphas.size() != bundle.keyframes.size()) return make_error("rig bundle: one alpha per keyframe is needed");
+    if (!bundle.background) return make_error("rig bundle: the background plate is needed");
     auto folder = AtomicFolder::create(dir, [](const fs::path& existing) { return fs::exists(existing / "rig.json"); });
     if (!folder) return make_error("cannot write the rig " + quoted(dir) + ": " + folder.error().reason);
     const fs::path root = folder->partial();
@@ -58,13 +59,15 @@ Result<void> write_rig_bundle(const fs::path& dir, const RigBundleWrite& bundle,
     }
     nlohmann::json keyframes = {{"parts", joint_names}, {"frames", frames}};
     if (auto ok = write_file_atomic(root / "keyframes" / "keyframes.json", keyframes.dump(1) + "\n"); !ok) return ok.error();
+    if (auto ok = write_png_rgb(root / "background.png", *bundle.background); !ok) return ok.error();
     if (bundle.write_eyes)
         if (auto ok = bundle.write_eyes(root / "eyes"); !ok) return make_error("eyes: " + ok.error().reason);
 
     nlohmann::json info = bundle.info.is_object() ? bundle.info : nlohmann::json::object();
     info["format"] = "headon-rig";
     info["version"] = k_rig_bundle_version;
-    info["files"] = {{"mesh", "rig.glb"}, {"keyframes", "keyframes/keyframes.json"}, {"eyes", bundle.write_eyes ? "eyes" : ""}};
+    info["files"] = {{"mesh", "rig.glb"}, {"keyframes", "keyframes/keyframes.json"}, {"eyes", bundle.write_eyes ? "eyes" : ""},
+                     {"background", "background.png"}};
     info["mesh_bytes"] = *glb_bytes;
     if (auto ok = write_file_atomic(root / "rig.json", info.dump(2) + "\n"); !ok) return ok.error();
     if (auto reopened = open_rig_bundle(root); !reopened)
@@ -111,6 +114,8 @@ Result<RigBundle> open_rig_bundle(const fs::path& dir) {
     } catch (const nlohmann::json::exception& e) {
         return make_error(quoted(keyframes_path) + ": " + e.what());
     }
+    rig.background = dir / rig.info.value("files", nlohmann::json::object()).value("background", "background.png");
+    if (!fs::exists(rig.background, ec)) return make_error(quoted(dir / "rig.json") + " names " + quoted(rig.background) + ", which does not exist");
     const std::string eyes = rig.info.value("files", nlohmann::json::object()).value("eyes", "");
     if (!eyes.empty()) {
         rig.eyes_dir = dir / eyes;

@@ -8,6 +8,8 @@
 //   RIGDIR/keyframes/NNNNNN.png|jpg the frame's colour, copied byte for byte from the recording
 //   RIGDIR/keyframes/NNNNNN_alpha.png  its foreground alpha (8-bit)
 //   RIGDIR/eyes/                    the eye classes (compute/eyes: class_NN.png, eyes.json)
+//   RIGDIR/background.png           the background plate (colour of the empty scene, RGB), which
+//                                   rendering composites the actor over
 //
 // Written atomically (atomic_folder.h): RIGDIR appears complete or not at all; only a rig folder
 // (one with rig.json) or an empty folder is ever replaced.
@@ -26,7 +28,8 @@
 
 namespace headon::io {
 
-inline constexpr int k_rig_bundle_version = 1;
+// 2: the background plate (version 1 had none, so it cannot be rendered).
+inline constexpr int k_rig_bundle_version = 2;
 
 struct RigKeyframe {
     size_t frame = 0;  // index in the body-calibration recording
@@ -42,6 +45,7 @@ struct RigBundleWrite {
     RigMesh mesh;
     std::vector<RigKeyframe> keyframes;
     std::vector<const Image<uint8_t>*> alphas;  // one per keyframe
+    const Image<glm::u8vec3>* background = nullptr;  // required, the colour camera's size
     nlohmann::json info;  // merged into rig.json: cameras, provenance, stage summaries
     // Writes the eye folder into the given (not yet existing) path.
     std::function<Result<void>(const std::filesystem::path& eyes_dir)> write_eyes;
@@ -59,6 +63,7 @@ struct RigBundle {
     RigMesh mesh;
     std::vector<RigKeyframe> keyframes;
     std::filesystem::path eyes_dir;
+    std::filesystem::path background;  // background.png
 };
 
 // Reads rig.json, rig.glb and keyframes.json and checks that every file they name exists. Errors

@@ -77,7 +77,9 @@ TEST(RigBundle, FolderIsWrittenWholeAndReplacedOnlyWhenItIsARig) {
     const std::filesystem::path frame = dir.path() / "000007.png";
     { std::ofstream(frame) << "not really a png, copied byte for byte"; }
     Image<uint8_t> alpha(4, 3, 255);
+    Image<glm::u8vec3> background(4, 3, glm::u8vec3(10, 20, 30));
     io::RigBundleWrite bundle{.mesh = small_rig()};
+    bundle.background = &background;
     io::RigKeyframe key;
     key.frame = 7;
     key.timestamp_us = 233333;
@@ -95,6 +97,7 @@ TEST(RigBundle, FolderIsWrittenWholeAndReplacedOnlyWhenItIsARig) {
     EXPECT_EQ(rig->keyframes[0].camera_from_part[2][3].x, 0.01);
     EXPECT_EQ(rig->info["provenance"]["body"], "somewhere");
     EXPECT_TRUE(std::filesystem::exists(rig->keyframes[0].alpha));
+    EXPECT_TRUE(std::filesystem::exists(rig->background));
 
     // A failing write (the keyframe's colour is missing) leaves the old rig as it was, and nothing partial.
     bundle.keyframes[0].color = dir.path() / "missing.png";
