@@ -14,6 +14,7 @@
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
 #include "compute/body/body_conformance.h"
+#include "compute/vbr/vbr_conformance.h"
 #include "compute/conformance/inputs.h"
 #include "compute/face/face_conformance.h"
 #include "compute/facefit/facefit_conformance.h"
@@ -81,6 +82,7 @@ int run_conformance(Args& args) {
     add(facefit::check_facefit_kernels(*gpu, pool, *model));
     add(transfer::check_transfer_kernels(*gpu, pool, *model));
     add(body::check_body_kernels(*gpu, pool));  // a synthetic rig: needs no data
+    add(vbr::check_vbr_kernels(*gpu, pool));    // the same synthetic rig
 
     int failed = 0;
     std::printf("%-48s %12s %12s %12s %-10s %s\n", "check", "max_err", "rms_err", "tolerance", "unit", "result");

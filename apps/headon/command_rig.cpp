@@ -34,13 +34,6 @@ void print_rig_help() {
         "  --face-model FILE   the converted face model for face_fit.png (else --ict TARBALL is converted, ~20 s)");
 }
 
-Intrinsics camera_of(const nlohmann::json& j) {
-    Intrinsics k;
-    k.width = j.at("width").get<int>(), k.height = j.at("height").get<int>();
-    k.fx = j.at("fx").get<double>(), k.fy = j.at("fy").get<double>(), k.cx = j.at("cx").get<double>(), k.cy = j.at("cy").get<double>();
-    return k;
-}
-
 // Four keyframes spread over the recording, half size, side by side: the background dimmed to a
 // quarter where the alpha is 0, blended by the alpha in between.
 Result<Image<glm::u8vec3>> masks_picture(const io::RigBundle& rig) {
@@ -89,7 +82,7 @@ Result<void> write_pictures(const io::RigBundle& rig, const fs::path& dir, const
     if (!frontal) return make_error(quoted(rig.dir) + ": the frontal frame is not among the keyframes");
     auto frame = io::read_color(frontal->color);
     if (!frame) return frame.error();
-    const Intrinsics colour = camera_of(rig.info.at("color_camera"));
+    const Intrinsics colour = rig.colour;
     const glm::dmat4 camera_from_proxy = frontal->camera_from_part[size_t(io::JointId::torso)];
     const Image<glm::u8vec3> skeleton =
         body::skeleton_picture(*frame, rig.mesh.proxy, rig.mesh.skin, rig.mesh.skeleton, std::nullopt, colour, camera_from_proxy);

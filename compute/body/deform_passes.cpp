@@ -127,7 +127,7 @@ DeformedBuffers RigGpu::add_deformation(graph::FrameGraph& graph, const RigPose&
             ctx.dispatch(skin_pipeline, {d.rest, d.normals, d.weights, d.offsets, d.pose, d.positions_out, d.normals_out},
                          skin_push, {(skin_push.vertex_count + HEADON_BODY_WORKGROUP - 1) / HEADON_BODY_WORKGROUP, 1, 1});
         });
-    return {skinned.positions_out, skinned.normals_out};
+    return {skinned.positions_out, skinned.normals_out, rest, weights};
 }
 
 }  // namespace headon::body

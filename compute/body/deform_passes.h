@@ -22,6 +22,9 @@ namespace headon::body {
 
 struct DeformedBuffers {
     graph::BufferHandle positions, normals;  // vec4 per proxy vertex
+    // The rig's own rest positions (vec4, xyz) and skin weights (vec4: torso, neck, head, then
+    // morph.comp's slot bits), for passes that need the undeformed proxy (video-based rendering).
+    graph::BufferHandle rest, weights;
 };
 
 class RigGpu {

@@ -29,6 +29,13 @@ Result<nlohmann::json> read_json(const fs::path& path) {
     return parsed;
 }
 
+Intrinsics camera_of(const nlohmann::json& j) {
+    Intrinsics k;
+    k.width = j.at("width").get<int>(), k.height = j.at("height").get<int>();
+    k.fx = j.at("fx").get<double>(), k.fy = j.at("fy").get<double>(), k.cx = j.at("cx").get<double>(), k.cy = j.at("cy").get<double>();
+    return k;
+}
+
 }  // namespace
 
 Result<void> write_rig_bundle(const fs::path& dir, const RigBundleWrite& bundle, const RigWriteProgress& progress) {
@@ -88,6 +95,17 @@ Result<RigBundle> open_rig_bundle(const fs::path& dir) {
         return make_error(quoted(dir / "rig.json") + " has version " + info->value("version", nlohmann::json()).dump() +
                           "; this build reads version " + std::to_string(k_rig_bundle_version));
     rig.info = std::move(*info);
+    try {
+        rig.colour = camera_of(rig.info.at("color_camera"));
+        rig.depth = camera_of(rig.info.at("depth_camera"));
+    } catch (const nlohmann::json::exception& e) {
+        return make_error(quoted(dir / "rig.json") + ": the cameras: " + e.what());
+    }
+    if (rig.colour.width <= 0 || rig.colour.height <= 0 || rig.colour.fx <= 0 || rig.colour.fy <= 0)
+        return make_error(quoted(dir / "rig.json") + ": color_camera is not a camera");
+    auto depth_to_colour = parse_rigid_rows(rig.info.value("depth_to_color", nlohmann::json()), dir / "rig.json", "depth_to_color");
+    if (!depth_to_colour) return depth_to_colour.error();
+    rig.depth_to_colour = *depth_to_colour;
     auto mesh = read_rig_glb(dir / "rig.glb");
     if (!mesh) return mesh.error();
     rig.mesh = std::move(*mesh);

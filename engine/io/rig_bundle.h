@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/io/rig_glb.h"
+#include "engine/util/camera.h"
 #include "engine/util/image.h"
 
 namespace headon::io {
@@ -60,6 +61,8 @@ Result<void> write_rig_bundle(const std::filesystem::path& dir, const RigBundleW
 struct RigBundle {
     std::filesystem::path dir;
     nlohmann::json info;  // rig.json
+    Intrinsics colour, depth;  // rig.json color_camera, depth_camera
+    glm::dmat4 depth_to_colour{1.0};
     RigMesh mesh;
     std::vector<RigKeyframe> keyframes;
     std::filesystem::path eyes_dir;

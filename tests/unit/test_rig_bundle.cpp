@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "engine/io/rig_bundle.h"
+#include "engine/io/sequence_json.h"
 #include "tests/unit/temp_dir.h"
 
 namespace headon {
@@ -87,7 +88,11 @@ TEST(RigBundle, FolderIsWrittenWholeAndReplacedOnlyWhenItIsARig) {
     key.camera_from_part[2][3] = glm::dvec4(0.01, 0, 0, 1);
     bundle.keyframes = {key};
     bundle.alphas = {&alpha};
-    bundle.info = {{"provenance", {{"body", "somewhere"}}}};
+    const nlohmann::json camera = {{"width", 4}, {"height", 3}, {"fx", 5.0}, {"fy", 5.0}, {"cx", 2.0}, {"cy", 1.5}};
+    bundle.info = {{"provenance", {{"body", "somewhere"}}},
+                   {"color_camera", camera},
+                   {"depth_camera", camera},
+                   {"depth_to_color", io::rigid_rows_json(glm::dmat4(1.0))}};
     const std::filesystem::path rig_dir = dir.path() / "rig";
     ASSERT_TRUE(io::write_rig_bundle(rig_dir, bundle));
     auto rig = io::open_rig_bundle(rig_dir);
@@ -98,6 +103,8 @@ TEST(RigBundle, FolderIsWrittenWholeAndReplacedOnlyWhenItIsARig) {
     EXPECT_EQ(rig->info["provenance"]["body"], "somewhere");
     EXPECT_TRUE(std::filesystem::exists(rig->keyframes[0].alpha));
     EXPECT_TRUE(std::filesystem::exists(rig->background));
+    EXPECT_EQ(rig->colour.width, 4);
+    EXPECT_EQ(rig->colour.cy, 1.5);
 
     // A failing write (the keyframe's colour is missing) leaves the old rig as it was, and nothing partial.
     bundle.keyframes[0].color = dir.path() / "missing.png";

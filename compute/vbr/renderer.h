@@ -1,0 +1,66 @@
+#pragma once
+// The target actor re-rendered from its rig (issue 10, paper §5.2), one frame graph and one submit
+// per output frame:
+//   body.morph, body.skin        the rig deformed to the frame's expression and joint rotations
+//   raster.mesh                  the deformed proxy in the output view (the colour camera)
+//   vbr.cross_project            per part, the warp field into its retrieved keyframe
+//   vbr.extend.*                 the fields extended to the whole image (field_extension.h)
+//   vbr.composite                keyframes warped, parts blended, composited over the background
+// or, in mesh mode (the baseline of paper Fig. 10), vbr.baseline after raster.mesh. Keyframes are
+// retrieved per part on the CPU (keyframe_retrieval.h) and uploaded only when a part's choice
+// changes; the rig's constant data is uploaded by the first frame.
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "compute/body/deform_passes.h"
+#include "compute/common/persistent_buffer.h"
+#include "compute/vbr/keyframe_retrieval.h"
+#include "engine/graph/transient_pool.h"
+#include "engine/io/rig_bundle.h"
+#include "engine/util/image.h"
+
+namespace headon::vbr {
+
+enum class RenderMode { video, mesh };
+
+struct RendererParams {
+    RetrievalParams retrieval;
+};
+
+struct RenderedFrame {
+    Image<glm::u8vec3> colour;
+    std::array<size_t, part_count> keyframes{};  // video mode: the rig keyframe each part used
+    graph::Profile profile;
+};
+
+class Renderer {
+public:
+    // Errors name the rig's file: no keyframes, a missing body/neck/head mask, a background plate of
+    // another size than the colour camera, a proxy without colours (needed by the baseline).
+    static Result<std::unique_ptr<Renderer>> create(gpu::Context& context, const io::RigBundle& rig,
+                                                    const RendererParams& params = {});
+    // Errors: a keyframe that cannot be read (named), the graph failing.
+    Result<RenderedFrame> render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode);
+    const io::RigBundle& rig() const { return m_rig; }
+
+private:
+    Renderer(gpu::Context& context, const io::RigBundle& rig, body::RigGpu deform, const RendererParams& params);
+    Result<std::array<graph::BufferHandle, part_count>> import_keyframes(graph::FrameGraph& graph,
+                                                                          const std::array<size_t, part_count>& wanted);
+
+    gpu::Context* m_context;
+    io::RigBundle m_rig;
+    body::RigGpu m_deform;
+    std::optional<passes::PersistentBuffer> m_triangles, m_masks, m_colours, m_background;
+    std::array<std::optional<passes::PersistentBuffer>, part_count> m_slots;
+    std::array<long, part_count> m_slot_keyframe{-1, -1, -1};
+    KeyframeRetrieval m_retrieval;
+};
+
+// A keyframe's colour with its alpha matte in A, as the composite pass reads it. Errors name the
+// file: unreadable, truncated, or of another size than `camera`.
+Result<std::vector<uint32_t>> load_keyframe_words(const io::RigKeyframe& key, const Intrinsics& camera);
+
+}  // namespace headon::vbr
