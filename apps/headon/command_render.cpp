@@ -89,7 +89,7 @@ int run_render(Args& args) {
         return 2;
     }
     if (baseline && *baseline != "mesh") {
-        std::fprintf(stderr, "headon render: --baseline takes \"mesh\", not %s\n", quoted(*baseline).c_str());
+        std::fprintf(stderr, "headon render: --baseline takes \"mesh\", not %s\n", headon::quoted(fs::path(*baseline)).c_str());
         return 2;
     }
     if (!gpu) return 1;
@@ -135,7 +135,7 @@ int run_eval(Args& args) {
         return what ? 0 : 2;
     }
     if (*what != "render") {
-        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render)\n", quoted(*what).c_str());
+        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render)\n", headon::quoted(fs::path(*what)).c_str());
         return 2;
     }
     auto rig_dir = args.value("--rig");
