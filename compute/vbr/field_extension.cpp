@@ -61,7 +61,8 @@ BufferHandle add_push(graph::FrameGraph& graph, BufferHandle pulled, BufferHandl
                 d.coarser = b.read(coarser);
                 d.filled = b.write(b.create_buffer({.size = level_bytes(fine_size, layers), .name = name}));
             },
-            [pipeline, push, groups = pixel_groups(fine_size, layers)](const Data& d, PassContext& ctx) {
+            // One invocation per 2×2 block of coarse pixels, making their (up to) 4×4 fine pixels.
+            [pipeline, push, groups = pixel_groups((coarse_size + 1u) / 2u, layers)](const Data& d, PassContext& ctx) {
                 ctx.dispatch(pipeline, {d.pulled, d.coarser, d.filled}, push, groups);
             })
         .filled;

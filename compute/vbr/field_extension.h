@@ -37,9 +37,10 @@
 // Consequences (tested): a pixel with w = 1 keeps its value exactly; every output value is a convex
 // combination of known values (so it lies within their range, and a constant stays that constant);
 // the output's w is 1 everywhere in a layer with at least one pixel of w > 0, and a layer without
-// one is 0 everywhere. Push–pull does not extrapolate gradients: away from the known pixels the
-// field flattens towards a local mean (its neighbour differences shrink by at least half per
-// pyramid level of distance).
+// one is 0 everywhere. Where every pixel the bilinear chain of levels 0 … k−1 reads for two
+// neighbours is unknown (w = 0), their difference is at most 2^-k times the range of the known
+// values (each push halves a difference, and F_k stays within the range). So push–pull does not
+// extrapolate gradients: away from the known pixels the field flattens towards a local mean.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -215,29 +215,39 @@ TEST_F(FieldExtension, ARampIsContinuedAtTheDiscButNotExtrapolated) {
     EXPECT_LE(far, slope * disc.axes.x * (1.0 + 1e-6)) << "push–pull extrapolated the ramp";
 }
 
+// Per-pass GPU times: medians over 7 runs after a warm-up (lavapipe on a shared machine swings).
 TEST_F(FieldExtension, OnePassPerLevelAndDirectionTimedAt640x480x3) {
     const std::vector<glm::vec4> field = warp_field(1);
     graph::TransientPool pool(gpu_context());
-    for (int run = 0; run < 3; ++run) {  // the first run compiles pipelines and allocates
+    std::vector<std::string> expected;
+    for (int l = 1; l <= 10; ++l) expected.push_back("vbr.extend.pull.l" + std::to_string(l));
+    for (int l = 9; l >= 0; --l) expected.push_back("vbr.extend.push.l" + std::to_string(l));
+    std::vector<std::vector<double>> ms(expected.size());
+    std::vector<double> totals;
+    for (int run = 0; run < 8; ++run) {  // the first run compiles pipelines and allocates
         graph::FrameGraph graph(&gpu_context(), &pool);
         std::vector<glm::vec4> out;
         gpu_run::read_into(graph, "test.extended",
                            vbr::add_field_extension(graph, gpu_run::upload(graph, "test.field", field), kParts), out);
         ASSERT_TRUE(graph.compile().ok());
-        std::vector<std::string> expected;
-        for (int l = 1; l <= 10; ++l) expected.push_back("vbr.extend.pull.l" + std::to_string(l));
-        for (int l = 9; l >= 0; --l) expected.push_back("vbr.extend.push.l" + std::to_string(l));
         std::vector<std::string> live;
         for (const std::string& name : graph.live_pass_names())
             if (name.rfind("vbr.extend.", 0) == 0) live.push_back(name);
-        EXPECT_EQ(live, expected);
+        ASSERT_EQ(live, expected);
         auto ran = graph.execute();
         ASSERT_TRUE(ran.ok()) << ran.error().reason;
-        if (run < 2) continue;
+        if (run == 0) continue;
+        size_t p = 0;
         for (const auto& pass : graph.profile().passes)
-            if (pass.name.rfind("vbr.extend.", 0) == 0) std::printf("  %-22s %7.3f ms\n", pass.name.c_str(), pass.ms);
-        const double total = graph.profile().stage_ms("vbr.extend.");
-        std::printf("vbr.extend.* at 640x480x3: %.2f ms on %s\n", total, gpu_context().info().name.c_str());
-        RecordProperty("vbr.extend.ms", std::to_string(total));
+            if (pass.name.rfind("vbr.extend.", 0) == 0) ms[p++].push_back(pass.ms);
+        totals.push_back(graph.profile().stage_ms("vbr.extend."));
     }
+    auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
+    };
+    for (size_t p = 0; p < expected.size(); ++p) std::printf("  %-22s %7.3f ms\n", expected[p].c_str(), median(ms[p]));
+    std::printf("vbr.extend.* at 640x480x3: median %.2f ms (min %.2f) on %s\n", median(totals),
+                *std::min_element(totals.begin(), totals.end()), gpu_context().info().name.c_str());
+    RecordProperty("vbr.extend.ms", std::to_string(median(totals)));
 }
