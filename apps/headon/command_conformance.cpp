@@ -26,6 +26,7 @@
 #include "compute/raster/raster_conformance.h"
 #include "compute/mesh/mesh_conformance.h"
 #include "compute/tsdf/tsdf_conformance.h"
+#include "compute/vbr/field_extension_conformance.h"
 #include "engine/io/atomic_file.h"
 
 namespace headon::cli {
@@ -81,6 +82,7 @@ int run_conformance(Args& args) {
     add(facefit::check_facefit_kernels(*gpu, pool, *model));
     add(transfer::check_transfer_kernels(*gpu, pool, *model));
     add(body::check_body_kernels(*gpu, pool));  // a synthetic rig: needs no data
+    add(vbr::check_field_extension(*gpu, pool));  // synthetic fields: needs no data
 
     int failed = 0;
     std::printf("%-48s %12s %12s %12s %-10s %s\n", "check", "max_err", "rms_err", "tolerance", "unit", "result");

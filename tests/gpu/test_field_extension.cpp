@@ -126,6 +126,27 @@ TEST_F(FieldExtension, AnEmptyLayerStaysZeroAndUnknownValuesDoNotLeak) {
     EXPECT_EQ(bad, 0u);
 }
 
+// Degenerate and tiny extents (one pixel, one row, one column, odd at every level), each with a
+// few known pixels, against the reference: the border and clamping rules where they matter most.
+TEST_F(FieldExtension, TinyAndDegenerateSizesMatchTheReference) {
+    const vbr::FieldExtent extents[] = {{1, 1, 2}, {1, 5, 1}, {5, 1, 1}, {2, 2, 1}, {3, 3, 2}, {7, 2, 1}, {64, 1, 1}, {9, 17, 1}};
+    uint32_t seed = 11;
+    for (const vbr::FieldExtent& e : extents) {
+        std::vector<glm::vec4> field(e.values(), glm::vec4(NAN, NAN, NAN, 0.0f));
+        for (size_t i = 0; i < field.size(); ++i) {
+            seed = seed * 1664525u + 1013904223u;  // a fixed LCG: the same pixels every run
+            if ((seed >> 28) < 5) field[i] = glm::vec4(float(seed % 97) - 48.0f, float(seed % 13), 1.5f, (seed >> 24) % 2 ? 1.0f : 0.4f);
+        }
+        field[0] = glm::vec4(3.0f, -2.0f, 1.0f, 0.6f);  // at least one known pixel in layer 0
+        const std::vector<glm::vec4> out = extend(field, e);
+        const auto expected = vbr::reference::extend_field(std::vector<glm::dvec4>(field.begin(), field.end()), e);
+        double worst = 0;
+        for (size_t i = 0; i < out.size(); ++i)
+            for (int c = 0; c < 4; ++c) worst = std::max(worst, std::isnan(out[i][c]) ? INFINITY : std::abs(out[i][c] - expected[i][c]));
+        EXPECT_LE(worst, std::ldexp(48.0, -16)) << e.width << "×" << e.height << "×" << e.layers;
+    }
+}
+
 // Where the first k levels above a pair of neighbours know nothing (every pixel the bilinear
 // chain reads there has w = 0), each push step halves the pair's difference, and level k's values
 // differ by at most the range R: |Δ| ≤ R·2^-k. Checked on two fields: the warp-like parts, and
@@ -209,8 +230,9 @@ TEST_F(FieldExtension, ARampIsContinuedAtTheDiscButNotExtrapolated) {
         }
     std::printf("ramp: worst error next to the disc %.2f px of ramp, largest |v| away from it %.3f (on the disc ≤ %.3f)\n",
                 border, far, slope * disc.axes.x);
-    // Levels 1–3 average over blocks of at most 8 pixels, and a border pixel draws most of its
-    // value from them.
+    // Not a theorem (a border pixel can draw a little from any level): for a convex region much
+    // larger than the first levels' blocks, a pixel next to it takes its value mostly from levels
+    // 1–3, whose blocks are at most 8 pixels wide, so it stays within 8 pixels' worth of the ramp.
     EXPECT_LE(border, 8.0);
     EXPECT_LE(far, slope * disc.axes.x * (1.0 + 1e-6)) << "push–pull extrapolated the ramp";
 }
