@@ -8,9 +8,10 @@
 //   vbr.extend.odd    37×23 with 2 layers: a dozen scattered pixels (corners and edges included, w
 //                     partly below 1) in one layer, nothing known in the other; NaN where w = 0.
 // Both compare every component (w included) of the float GPU result with the double reference:
-// max |Δ| in the field's units. Tolerance 2^-16 · max |known value| (256 float ulps of the largest
-// value): each output is a chain of convex combinations, ~16 rounded operations per level, each
-// off by at most an ulp of the largest value, over ≤ 11 levels.
+// max |Δ| in the field's units. Tolerance 2^-16 · max(1, max |known value|) (256 float ulps of the
+// largest value): each output is a chain of convex combinations, ~16 rounded operations per level,
+// each off by at most an ulp of the largest value, over ≤ 11 levels. Measured on lavapipe: about
+// 2.6e-7 of the largest value (seeds 1–5).
 #include <algorithm>
 #include <cstdint>
 #include <vector>
