@@ -141,7 +141,11 @@ Result<nlohmann::json> calibrate_rig(gpu::Context& context, const face::FaceMode
     // Fusion.
     auto stage_start = Clock::now();
     const std::vector<int> ids = in.body_depth->frame_ids();
-    auto fused = tsdf::fuse_sequence(context, pool, *in.body_depth, ids, in.background, params.fusion,
+    // The proxy's vertex colours (the mesh baseline of rendering) where colour and depth are one
+    // camera, as the studio's are; the fusion has no registration pass for other rigs.
+    tsdf::FusionParams fusion = params.fusion;
+    fusion.with_color = fusion.tracker.tsdf.color = same_camera(in.colour, in.depth) && in.depth_to_color == glm::dmat4(1.0);
+    auto fused = tsdf::fuse_sequence(context, pool, *in.body_depth, ids, in.background, fusion,
                                      [&](size_t done, size_t total, int, double, float, uint32_t) { report_progress("fusion", done, total); });
     if (!fused) return make_error("fusion of " + quoted(input.body) + ": " + fused.error().reason);
     seconds["fusion"] = seconds_since(stage_start);

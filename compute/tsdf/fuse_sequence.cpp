@@ -11,18 +11,20 @@ Result<FusedSequence> fuse_sequence(gpu::Context& context, graph::TransientPool&
                                     const std::vector<int>& ids, const Image<uint16_t>& background,
                                     const FusionParams& params, const FusionProgress& progress) {
     if (ids.empty()) return make_error("no frames to fuse");
-    auto created = ModelTracker::create(context, source.intrinsics(), params.tracker, false);
+    auto created = ModelTracker::create(context, source.intrinsics(), params.tracker, params.with_color);
     if (!created) return created.error();
     auto& tracker = **created;
     FusedSequence fused;
     double total_ms = 0;
     for (size_t i = 0; i < ids.size(); ++i) {
-        auto frame = source.load(ids[i], false);
+        auto frame = source.load(ids[i], params.with_color);
         if (!frame) return frame.error();
+        if (params.with_color && frame->color.pixels.empty())
+            return make_error("frame " + std::to_string(ids[i]) + " has no colour registered to its depth");
         if (!background.pixels.empty())
             if (auto removed = depth::remove_depth_background(frame->depth_mm, background, params.background_margin_m); !removed)
                 return make_error("frame " + std::to_string(ids[i]) + ": " + removed.error().reason);
-        auto step = tracker.track(frame->depth_mm, nullptr);
+        auto step = tracker.track(frame->depth_mm, params.with_color ? &frame->color : nullptr);
         if (!step) return make_error("frame " + std::to_string(ids[i]) + ": " + step.error().reason);
         total_ms += step->wall_ms;
         fused.ids.push_back(ids[i]);

@@ -20,6 +20,10 @@ struct FusionParams {
     ModelTrackerParams tracker;
     mesh::MeshCleanupParams cleanup;
     double background_margin_m = 0.1;  // samples within this of the empty scene's depth are dropped
+    // Hand the frames' colour to the tracker (set tracker.tsdf.color as well for a colour volume:
+    // the mesh then has vertex colours): only for a source whose colour is registered to depth
+    // (io::RgbdSource hands colour out only then); an error otherwise.
+    bool with_color = false;
 };
 
 struct FusedSequence {

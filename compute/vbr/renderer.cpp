@@ -65,9 +65,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(gpu::Context& context, const 
             return make_error(quoted(glb) + " has no \"" + k_part_masks[p] + "\" mask for every vertex");
         for (size_t v = 0; v < n; ++v) masks[v][p] = found->second[v];
     }
-    if (proxy.colors.size() != n) return make_error(quoted(glb) + ": the proxy has no vertex colours");
-    std::vector<uint32_t> colours(n);
-    for (size_t v = 0; v < n; ++v) colours[v] = pack_rgba_word(proxy.colors[v]);
+    std::vector<uint32_t> colours(proxy.colors.size() == n ? n : 0);  // none: no mesh baseline
+    for (size_t v = 0; v < colours.size(); ++v) colours[v] = pack_rgba_word(proxy.colors[v]);
     std::vector<glm::uvec4> triangles;
     for (const glm::uvec3& t : proxy.triangles) triangles.emplace_back(t, 0u);
     auto plate = io::read_color(rig.background);
@@ -144,6 +143,8 @@ Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::R
     RenderedFrame frame;
     graph::BufferHandle image;
     if (mode == RenderMode::mesh) {
+        if (m_rig.mesh.proxy.colors.empty())
+            return make_error(quoted(m_rig.dir / "rig.glb") + ": the proxy has no vertex colours (colour and depth were not one camera), so no mesh baseline");
         proxy.colours = m_colours->import(graph);
         image = add_baseline(graph, coverage, proxy, background, size);
     } else {

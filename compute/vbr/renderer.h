@@ -38,10 +38,11 @@ struct RenderedFrame {
 class Renderer {
 public:
     // Errors name the rig's file: no keyframes, a missing body/neck/head mask, a background plate of
-    // another size than the colour camera, a proxy without colours (needed by the baseline).
+    // another size than the colour camera.
     static Result<std::unique_ptr<Renderer>> create(gpu::Context& context, const io::RigBundle& rig,
                                                     const RendererParams& params = {});
-    // Errors: a keyframe that cannot be read (named), the graph failing.
+    // Errors: a keyframe that cannot be read (named), the mesh mode for a proxy without vertex
+    // colours, the graph failing.
     Result<RenderedFrame> render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode);
     const io::RigBundle& rig() const { return m_rig; }
 
