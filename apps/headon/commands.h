@@ -75,6 +75,7 @@ int run_transfer(Args& args);   // blendshapes and region masks carried onto the
 int run_skeleton(Args& args);   // joints placed, skinning weights and part masks on the proxy (issue 9, item 5)
 int run_calibrate(Args& args);  // the rig bundle from the calibration recordings (issue 9, item 9)
 int run_rig(Args& args);        // `rig inspect RIGDIR`: summary and pictures of a rig bundle
+int run_params(Args& args);     // the studio's ground truth → render parameters (issue 10, item 3)
 void print_capture_devices();
 
 }  // namespace headon::cli

@@ -31,6 +31,7 @@ void print_usage() {
         "  transfer --proxy MESH.ply --fit FIT.json   the face model's expressions carried onto the proxy (see `headon transfer --help`)\n"
         "  calibrate --body DIR --eyes DIR --background DIR --out RIGDIR   the target actor's rig (see `headon calibrate --help`)\n"
         "  rig inspect RIGDIR [--pictures DIR]   a rig bundle's summary and pictures\n"
+        "  params --groundtruth SEQDIR --rig RIGDIR --out FILE.jsonl   the studio's truth as render parameters\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
     if (command == "transfer") return headon::cli::run_transfer(args);
     if (command == "calibrate") return headon::cli::run_calibrate(args);
     if (command == "rig") return headon::cli::run_rig(args);
+    if (command == "params") return headon::cli::run_params(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;
