@@ -33,6 +33,7 @@ void print_usage() {
         "  rig inspect RIGDIR [--pictures DIR]   a rig bundle's summary and pictures\n"
         "  render --rig RIGDIR (--params FILE.jsonl | --groundtruth SEQDIR) --out OUT.mp4|DIR   the target re-rendered\n"
         "  eval render --rig RIGDIR --groundtruth SEQDIR   self-reenactment against a synthetic actor's frames\n"
+        "  params --groundtruth SEQDIR --rig RIGDIR --out FILE.jsonl   the studio's truth as render parameters\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
     if (command == "rig") return headon::cli::run_rig(args);
     if (command == "render") return headon::cli::run_render(args);
     if (command == "eval") return headon::cli::run_eval(args);
+    if (command == "params") return headon::cli::run_params(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;

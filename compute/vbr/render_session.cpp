@@ -1,5 +1,7 @@
 #include "compute/vbr/render_session.h"
 
+#include <fstream>
+
 #include "compute/vbr/groundtruth_params.h"
 #include "engine/io/sequence_json.h"
 #include "engine/util/quoted.h"
@@ -24,8 +26,16 @@ Result<std::vector<FrameParams>> rig_params_from_groundtruth(const io::RigBundle
     if (!head) return head.error();
     auto torso = io::parse_rigid_rows(rest["torso_to_camera"], rig_json, "groundtruth_rest.torso_to_camera");
     if (!torso) return torso.error();
+    GroundTruthParamsOptions options;
+    if (!rig.eyes_dir.empty()) {
+        const nlohmann::json eyes = nlohmann::json::parse(std::ifstream(rig.eyes_dir / "eyes.json"), nullptr, false);
+        if (eyes.is_object() && eyes.contains("classes") && eyes["classes"].is_array())
+            for (const nlohmann::json& c : eyes["classes"])
+                if (c.is_object() && !c.value("closed", true))
+                    options.gaze_classes.push_back({c.value("id", 0), c.value("yaw_deg", 0.0), c.value("pitch_deg", 0.0)});
+    }
     GroundTruthParamsReport report;
-    auto params = params_from_groundtruth(sequence, rig.mesh.skeleton, *head, *torso, rig.mesh.morphs.target_count(), {}, &report);
+    auto params = params_from_groundtruth(sequence, rig.mesh.skeleton, *head, *torso, rig.mesh.morphs.target_count(), options, &report);
     if (params && head_residual_m) *head_residual_m = report.head_residual_m;
     return params;
 }

@@ -16,8 +16,9 @@ namespace headon::vbr {
 int rig_gaze_class_count(const io::RigBundle& rig);
 
 // The parameters of every frame of `sequence` from its ground truth, related to the rig's proxy
-// space by rig.json's groundtruth_rest. Errors: a rig without groundtruth_rest (not calibrated from
-// synthetic input), a sequence without the truth params_from_groundtruth needs.
+// space by rig.json's groundtruth_rest; free gaze goes to the nearest of the rig's gaze classes
+// (eyes/eyes.json). Errors: a rig without groundtruth_rest (not calibrated from synthetic input),
+// a sequence without the truth params_from_groundtruth needs.
 Result<std::vector<FrameParams>> rig_params_from_groundtruth(const io::RigBundle& rig, const io::Sequence& sequence,
                                                              std::vector<double>* head_residual_m = nullptr);
 
