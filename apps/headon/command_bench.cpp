@@ -133,7 +133,7 @@ nlohmann::json run_open3d(const std::filesystem::path& sequence, int frames) {
 
 void print_bench_help() {
     std::puts(
-        "usage: headon bench [--tsdf | --synth | --capture] [options]   (docs/performance.md)\n"
+        "usage: headon bench [--tsdf | --synth | --capture | --render] [options]   (docs/performance.md)\n"
         "\n"
         "headon bench [--sequence DIR] [--frames N] [--no-open3d] [--json FILE]\n"
         "  per-pass GPU times of depth preprocessing and ICP odometry on real Kinect frames, against\n"
@@ -154,6 +154,8 @@ void print_bench_help() {
         "  --frames N       1 .. 100000 (default 300)\n"
         "  --out DIR        keep the sequence there (default: a temporary folder, removed)\n"
         "\n"
+        "headon bench --render --rig RIGDIR --groundtruth SEQDIR [--frames N] [--json FILE]\n"
+        "  video-based rendering per pass against OpenCV (pyrDown/pyrUp push-pull, remap, blend) on the same fields\n"
         "headon bench --capture [--sequence DIR] [--frames N] [--queue N] [--json FILE]\n"
         "  capture → GPU upload latency, 640x480 RGB-D played at 30 Hz (docs/capture.md)\n"
         "  --frames N       timed frames, 20 .. 100000 (default 300)\n"
@@ -172,6 +174,7 @@ int run_bench(Args& args) {
     if (args.flag("--capture")) return run_bench_capture(args);  // bench_capture.cpp
     if (args.flag("--synth")) return run_bench_synth(args);  // bench_synth.cpp
     if (args.flag("--tsdf")) return run_bench_tsdf(args);  // bench_tsdf.cpp
+    if (args.flag("--render")) return run_bench_render(args);  // bench_render.cpp
     auto json_path = args.value("--json");
     std::filesystem::path sequence_dir =
         args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");

@@ -47,7 +47,8 @@ void print_eval_help() {
         "  self-reenactment: the rig rendered with a synthetic sequence's true parameters against that sequence's\n"
         "  frames, over the portrait region (the true foreground dilated by 10 px): mean l2 RGB distance, PSNR,\n"
         "  SSIM, for video-based rendering and for the mesh baseline\n"
-        "  --json FILE           l2_mean, psnr_db, ssim, baseline_l2_mean, baseline_psnr_db, baseline_ssim, ms_per_frame, per frame\n"
+        "  --json FILE           l2_mean, psnr_db, ssim, baseline_l2_mean, baseline_psnr_db, baseline_ssim, l2_below_baseline,\n"
+        "                        ms_per_frame, per frame\n"
         "  --side-by-side PNG    ground truth | ours | baseline | error heat map, the worst and the median frame");
 }
 
@@ -219,6 +220,7 @@ int run_eval(Args& args) {
         {"head_residual_mm_max", 1000.0 * (head_residual_m.empty() ? 0.0 : *std::max_element(head_residual_m.begin(), head_residual_m.end()))},
         {"region", "the true foreground dilated by 10 px"},
         {"l2_definition", "mean per-pixel Euclidean RGB distance, colours in [0, 1] (not divided by sqrt 3)"}};
+    json["l2_below_baseline"] = json["baseline_l2_mean"].get<double>() - json["l2_mean"].get<double>();
     nlohmann::json per_frame = nlohmann::json::array();
     for (size_t i = 0; i < results.size(); ++i)
         per_frame.push_back({{"frame", (*params)[i].frame}, {"l2", results[i].ours.l2_mean}, {"baseline_l2", results[i].baseline.l2_mean},

@@ -1,5 +1,7 @@
 #include "compute/vbr/renderer.h"
 
+#include <cstring>
+
 #include "compute/raster/raster_passes.h"
 #include "compute/vbr/field_extension.h"
 #include "compute/vbr/vbr_passes.h"
@@ -125,7 +127,8 @@ Result<std::array<graph::BufferHandle, part_count>> Renderer::import_keyframes(g
     return imported;
 }
 
-Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode) {
+Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode,
+                                       bool with_field) {
     const ImageSize size{uint32_t(m_rig.colour.width), uint32_t(m_rig.colour.height)};
     graph::FrameGraph graph(m_context, &pool);
     const body::DeformedBuffers deformed = m_deform.add_deformation(graph, pose);
@@ -161,6 +164,17 @@ Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::R
         auto keyframes = import_keyframes(graph, frame.keyframes);
         if (!keyframes) return keyframes.error();
         const graph::BufferHandle field = add_cross_projection(graph, coverage, proxy, poses, size);
+        if (with_field) {
+            graph.add_readback("vbr.field.readback", field, [&frame](const std::byte* data, size_t bytes) {
+                frame.field.resize(bytes / sizeof(glm::vec4));
+                std::memcpy(frame.field.data(), data, frame.field.size() * sizeof(glm::vec4));
+            });
+            for (uint32_t p = 0; p < part_count; ++p) {
+                auto words = load_keyframe_words(m_rig.keyframes[frame.keyframes[p]], m_rig.colour);
+                if (!words) return words.error();
+                frame.keyframe_words[p] = std::move(*words);
+            }
+        }
         const graph::BufferHandle extended = add_field_extension(graph, field, {size.width, size.height, part_count}, "vbr.extend");
         image = add_composite(graph, extended, *keyframes, background, size);
     }

@@ -33,6 +33,10 @@ struct RenderedFrame {
     Image<glm::u8vec3> colour;
     std::array<size_t, part_count> keyframes{};  // video mode: the rig keyframe each part used
     graph::Profile profile;
+    // Only when asked for (benchmarks, debugging): the cross-projected field before its extension
+    // (vbr_passes.h layout) and the three keyframes the parts read (packed RGBA8, alpha in A).
+    std::vector<glm::vec4> field;
+    std::array<std::vector<uint32_t>, part_count> keyframe_words;
 };
 
 class Renderer {
@@ -43,7 +47,8 @@ public:
                                                     const RendererParams& params = {});
     // Errors: a keyframe that cannot be read (named), the mesh mode for a proxy without vertex
     // colours, the graph failing.
-    Result<RenderedFrame> render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode);
+    Result<RenderedFrame> render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode,
+                                 bool with_field = false);
     const io::RigBundle& rig() const { return m_rig; }
 
 private:

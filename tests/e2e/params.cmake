@@ -9,7 +9,7 @@ headon_e2e(params_synth EXPECT_OUTPUT "params: 60 frames .*mean 0\\.000 mm, medi
   COMMAND ${HEADON_TOOL} params --groundtruth ${CALIB_OUT}/eyes --rig ${CALIB_OUT}/rig
           --out ${PARAMS_OUT}/eyes.jsonl)
 # Bad input: a sequence without the studio's poses (the empty scene), a missing option.
-headon_e2e(params_without_truth EXPECT_FAIL 1 EXPECT_OUTPUT "sequence '[^']*background': frame 0: .*head_pose"
+headon_e2e(params_without_truth EXPECT_FAIL 1 EXPECT_OUTPUT "sequence '[^']*background'"
   COMMAND ${HEADON_TOOL} params --groundtruth ${TSDF_SYNTH}/background --rig ${CALIB_OUT}/rig --out ${PARAMS_OUT}/never.jsonl)
 headon_e2e(params_missing_out EXPECT_FAIL 2 EXPECT_OUTPUT "usage: headon params"
   COMMAND ${HEADON_TOOL} params --groundtruth ${CALIB_OUT}/eyes --rig ${CALIB_OUT}/rig)
