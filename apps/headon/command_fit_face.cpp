@@ -101,10 +101,9 @@ int run_fit_face(Args& args) {
                              "taken as the same camera, so the landmarks may land off the proxy\n",
                      headon::quoted(std::filesystem::path(*sequence_dir)).c_str());
     std::vector<std::optional<glm::dmat4>> proxy_from_camera(sequence->frames.size());
-    for (const io::TumPose& pose : *poses)
-        for (size_t f = 0; f < sequence->frames.size(); ++f)
-            if (std::llround(pose.timestamp * 1e6) == sequence->frames[f].timestamp_us)
-                proxy_from_camera[f] = io::to_matrix(pose) * color_to_depth;
+    const auto matched = io::poses_at_times(*poses, io::frame_times_us(*sequence));
+    for (size_t f = 0; f < matched.size(); ++f)
+        if (matched[f]) proxy_from_camera[f] = io::to_matrix(*matched[f]) * color_to_depth;
     size_t proxy_frame = sequence->frames.size();
     for (size_t f = 0; f < proxy_from_camera.size() && proxy_frame == sequence->frames.size(); ++f)
         if (proxy_from_camera[f]) proxy_frame = f;

@@ -96,9 +96,9 @@ int run_skeleton(Args& args) {
                     headon::quoted(std::filesystem::path(*sequence_dir)));
     // Pose k (the depth camera's, the proxy's frame) belongs to the sequence frame with its timestamp.
     std::vector<std::optional<glm::dmat4>> proxy_from_camera(sequence->frames.size());
-    for (const io::TumPose& pose : *poses)
-        for (size_t f = 0; f < sequence->frames.size(); ++f)
-            if (std::llround(pose.timestamp * 1e6) == sequence->frames[f].timestamp_us) proxy_from_camera[f] = io::to_matrix(pose);
+    const auto matched = io::poses_at_times(*poses, io::frame_times_us(*sequence));
+    for (size_t f = 0; f < matched.size(); ++f)
+        if (matched[f]) proxy_from_camera[f] = io::to_matrix(*matched[f]);
     size_t proxy_frame = sequence->frames.size();
     for (size_t f = 0; f < proxy_from_camera.size() && proxy_frame == sequence->frames.size(); ++f)
         if (proxy_from_camera[f]) proxy_frame = f;

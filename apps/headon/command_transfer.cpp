@@ -69,9 +69,9 @@ Result<size_t> proxy_frame_of(const io::Sequence& sequence, const std::filesyste
     const std::filesystem::path poses_path = std::filesystem::path(proxy_path).replace_extension(".poses.txt");
     auto poses = io::read_tum_trajectory(poses_path);
     if (!poses) return poses.error();
-    for (size_t f = 0; f < sequence.frames.size(); ++f)
-        for (const io::TumPose& pose : *poses)
-            if (std::llround(pose.timestamp * 1e6) == sequence.frames[f].timestamp_us) return f;
+    const auto matched = io::poses_at_times(*poses, io::frame_times_us(sequence));
+    for (size_t f = 0; f < matched.size(); ++f)
+        if (matched[f]) return f;
     return make_error(quoted(poses_path) + " has no pose at a timestamp of " + quoted(sequence.dir) +
                       ": the proxy was fused from another sequence");
 }

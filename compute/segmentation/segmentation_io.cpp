@@ -23,7 +23,6 @@ namespace headon::segmentation {
 
 namespace {
 
-constexpr double k_pose_time_tolerance_s = 0.5e-3;
 constexpr const char* k_summary_file = "segmentation.json";
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
@@ -136,15 +135,13 @@ Result<LoadedSegmentationInput> load_segmentation_input(const SegmentationSource
         return make_error("--sequence: " + quoted(s.sequence) + " has no frames in the --first/--last range (it has " +
                           std::to_string(sequence->frames.size()) + ")");
 
+    const auto matched = io::poses_at_times(*poses, io::frame_times_us(*sequence));
     for (int index : out.frame_indices) {
-        const io::SequenceFrameEntry& entry = sequence->frames[size_t(index)];
-        const double t = double(entry.timestamp_us) * 1e-6;
-        const io::TumPose* match = nullptr;
-        for (const io::TumPose& p : *poses)
-            if (std::abs(p.timestamp - t) <= k_pose_time_tolerance_s) match = &p;
+        const std::optional<io::TumPose>& match = matched[size_t(index)];
         if (!match)
             return make_error("the proxy's poses " + quoted(poses_path) + " have no pose for frame " + std::to_string(index) +
-                              " (t = " + std::to_string(t) + " s); reconstruct the proxy from these frames");
+                              " (t = " + std::to_string(double(sequence->frames[size_t(index)].timestamp_us) * 1e-6) +
+                              " s); reconstruct the proxy from these frames");
         out.input.camera_from_proxy.push_back(colour_from_depth * glm::inverse(io::to_matrix(*match)));
 
         auto frame = io::read_frame(*sequence, size_t(index), {.color = true, .depth = out.depth_used});

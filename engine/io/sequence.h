@@ -155,4 +155,11 @@ Result<SequenceFrame> read_frame(const Sequence& sequence, size_t index, const F
 // The ground truth of frame `index`, or an empty one when the sequence has none.
 const FrameGroundTruth& frame_groundtruth(const Sequence& sequence, size_t index);
 
+// Every frame's timestamp_us, in order.
+inline std::vector<int64_t> frame_times_us(const Sequence& sequence) {
+    std::vector<int64_t> times;
+    for (const SequenceFrameEntry& frame : sequence.frames) times.push_back(frame.timestamp_us);
+    return times;
+}
+
 }  // namespace headon::io

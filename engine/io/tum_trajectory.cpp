@@ -96,4 +96,12 @@ Result<std::vector<TumPose>> read_tum_trajectory(const std::filesystem::path& pa
     return poses;
 }
 
+std::vector<std::optional<TumPose>> poses_at_times(const std::vector<TumPose>& poses, const std::vector<int64_t>& times_us) {
+    std::vector<std::optional<TumPose>> out(times_us.size());
+    for (size_t f = 0; f < times_us.size(); ++f)
+        for (const TumPose& pose : poses)
+            if (std::abs(pose.timestamp - double(times_us[f]) * 1e-6) <= 0.5e-3) out[f] = pose;
+    return out;
+}
+
 }  // namespace headon::io

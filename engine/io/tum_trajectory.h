@@ -4,6 +4,7 @@
 // blank lines are comments. Used for the benchmark's groundtruth.txt and for the trajectories
 // HeadOn writes, so that the TUM tools (evaluate_ate.py, evaluate_rpe.py) read ours unchanged.
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include <glm/ext/matrix_double4x4.hpp>
@@ -34,5 +35,10 @@ Result<void> write_tum_trajectory(const std::filesystem::path& path, const std::
 // that is not a finite number, a quaternion whose norm is not 1 to within 1e-2 (files round to 4
 // decimals, so quaternions are normalised on read; a far-off norm means a garbled line).
 Result<std::vector<TumPose>> read_tum_trajectory(const std::filesystem::path& path);
+
+// A trajectory written for some of a sequence's frames (a proxy's poses, `headon reconstruct`)
+// matched back to them: per frame time (µs), the pose whose time lies within 0.5 ms of it, or
+// nullopt. 0.5 ms: the file's time is the frame's to the microsecond; frames are ≥ 4 ms apart.
+std::vector<std::optional<TumPose>> poses_at_times(const std::vector<TumPose>& poses, const std::vector<int64_t>& times_us);
 
 }  // namespace headon::io

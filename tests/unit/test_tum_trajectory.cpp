@@ -164,4 +164,19 @@ TEST(TumTrajectory, MissingFileIsNamed) {
     expect_error_names(poses.error(), "groundtruth.txt", "no such file");
 }
 
+TEST(TumTrajectory, PosesAreMatchedToTheFramesWithinHalfAMillisecond) {
+    std::vector<TumPose> poses(2);
+    poses[0].timestamp = 0.0333333;  // written with 7 decimals: 0.3 µs from frame 1's 33,333 µs
+    poses[1].timestamp = 0.1000004;
+    poses[1].translation = glm::dvec3(1, 2, 3);
+    const auto matched = poses_at_times(poses, {0, 33'333, 66'667, 100'000, 100'600});
+    ASSERT_EQ(matched.size(), 5u);
+    EXPECT_FALSE(matched[0]);
+    EXPECT_TRUE(matched[1]);
+    EXPECT_FALSE(matched[2]);
+    ASSERT_TRUE(matched[3]);
+    EXPECT_EQ(matched[3]->translation, glm::dvec3(1, 2, 3));
+    EXPECT_FALSE(matched[4]);  // 0.6 ms away: another frame's time
+}
+
 }  // namespace
