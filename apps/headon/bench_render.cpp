@@ -128,7 +128,8 @@ PeerTimes opencv_synthesis(const vbr::RenderedFrame& frame, const std::vector<ui
 // are not used for these: in the renderer's graph on lavapipe (Mesa 22.3) the extension's and the
 // composite's passes read ~0.02 ms each while execute() takes ~150 ms longer with them than
 // without (measured; gpu.FieldExtension's timing test, a graph of the extension alone, reads
-// plausible per-pass times — why the renderer's graph does not is not understood yet).
+// plausible per-pass times; likely, not verified: llvmpipe bins timestamp queries into its
+// rasteriser's scene once a framebuffer has been bound, so they read a later flush's time).
 struct SynthesisTimes {
     double extend_ms = 0, composite_ms = 0;
 };
