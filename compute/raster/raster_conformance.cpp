@@ -60,6 +60,14 @@ Result<RasterReadback> render(gpu::Context& context, graph::TransientPool& pool,
         };
         RasterTargets t = add_mesh_raster(graph, {s.k, float(s.near_m)}, meshes);
         read_back(graph, t, out);
+        RasterView coverage_view{s.k, float(s.near_m)};
+        coverage_view.coverage_only = true;
+        const RasterTargets c = add_mesh_raster(graph, coverage_view, meshes);
+        gpu_run::read_into(graph, "raster.coverage_only.ids",
+                           graph.copy_image_to_new_buffer("raster.coverage_only.ids.copy", c.triangle_id), out.coverage_triangle);
+        gpu_run::read_into(graph, "raster.coverage_only.barycentrics",
+                           graph.copy_image_to_new_buffer("raster.coverage_only.barycentrics.copy", c.barycentric),
+                           out.coverage_barycentric);
     });
     if (!ok) return ok.error();
     return out;
@@ -98,6 +106,14 @@ std::vector<Check> check_raster(gpu::Context& context, graph::TransientPool& poo
     raycast(ref, s, s.sphere, s.sphere_pose, 0, s.sphere_normals);
     raycast(ref, s, s.grid, s.grid_pose, s.sphere.triangle_count(), {});
     auto checks = compare_with_raycast(*gpu, ref, s.k, "raster");
+    size_t differing = 0;
+    const size_t pixels = gpu->triangle.size();
+    const bool sized = gpu->coverage_triangle.size() == pixels && gpu->coverage_barycentric.size() == pixels && pixels > 0;
+    for (size_t px = 0; sized && px < pixels; ++px)
+        if (gpu->coverage_triangle[px] != gpu->triangle[px] || gpu->coverage_barycentric[px] != gpu->barycentric[px]) ++differing;
+    const double fraction = sized ? double(differing) / double(pixels) : 1.0;
+    checks.push_back({"raster.coverage_only", fraction, fraction, 0.0, sized && differing == 0, "fraction",
+                      format("%zu of %zu pixels differ from the full pass", differing, pixels)});
     checks.push_back(check_raster_shading(context, pool));
     return checks;
 }

@@ -19,6 +19,10 @@
 //                        triangles ≥ 2 px across).
 //   raster.normal        max angle (rad) between normals on the depth pixels (the sphere's
 //                        interpolated vertex normals, the grid's face normals); tolerance 1e-3.
+//   raster.coverage_only the coverage-only variant (RasterView::coverage_only) against the full
+//                        pass on the same scene: pixels whose triangle id or barycentrics differ at
+//                        all, as a fraction of all pixels; tolerance 0 (the same vertex stage and
+//                        rasteriser, so nothing may differ).
 //   raster.colour.textured  the textured, SH-lit colour target (both meshes with planar UVs and a
 //                        smooth pattern texture, two directional lights plus ambient in SH) against
 //                        reference::shade_textured at the ray-cast hit, max |Δ| over R, G, B in
@@ -47,6 +51,8 @@ struct RasterReadback {
     std::vector<glm::vec2> barycentric;
     std::vector<glm::vec4> normal;
     std::vector<uint32_t> colour;  // RGBA8, R in the low byte
+    std::vector<uint32_t> coverage_triangle;        // the coverage-only pass's (check_raster's scene)
+    std::vector<glm::vec2> coverage_barycentric;
 };
 void read_back(graph::FrameGraph& graph, const RasterTargets& targets, RasterReadback& out);
 

@@ -45,6 +45,16 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
          .depth_format = k_depth_buffer,
          .depth_compare = gpu::DepthCompare::greater});
 
+    const gpu::RasterPipeline* coverage = graph.raster_pipeline(
+        {.vertex_shader = "raster/mesh_vs",
+         .fragment_shader = "raster/coverage_fs",
+         .bindings = {gpu::BindingKind::storage_buffer, gpu::BindingKind::storage_buffer,
+                      gpu::BindingKind::storage_buffer},
+         .push_constant_bytes = sizeof(shader::MeshRasterPush),
+         .color_formats = {k_triangle, k_barycentric},
+         .depth_format = k_depth_buffer,
+         .depth_compare = gpu::DepthCompare::greater});
+
     struct Draw {
         graph::BufferHandle positions, triangles, normals, uvs, lighting;
         graph::ImageHandle albedo;
@@ -54,21 +64,24 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
     struct Data {
         RasterTargets out;
         std::vector<Draw> draws;
-        bool load = false;
+        bool load = false, coverage_only = false;
     };
     const Intrinsics& k = view.intrinsics;
     return graph.add_pass<Data>(
         "raster.mesh", graph::PassKind::raster,
         [&](graph::PassBuilder& b, Data& d) {
             d.load = into != nullptr;
+            d.coverage_only = view.coverage_only;
             auto attach = [&](graph::ImageHandle existing, VkFormat format, const char* name, graph::Access access) {
                 graph::ImageHandle h = into ? existing : b.create_image(target(k, format, name));
                 return b.write(h, access);
             };
             const auto colour = graph::Access::color_attachment;
-            d.out.colour = attach(into ? into->colour : graph::ImageHandle{}, k_colour, "raster.colour", colour);
-            d.out.depth = attach(into ? into->depth : graph::ImageHandle{}, k_depth, "raster.depth", colour);
-            d.out.normal = attach(into ? into->normal : graph::ImageHandle{}, k_normal, "raster.normal", colour);
+            if (!view.coverage_only) {
+                d.out.colour = attach(into ? into->colour : graph::ImageHandle{}, k_colour, "raster.colour", colour);
+                d.out.depth = attach(into ? into->depth : graph::ImageHandle{}, k_depth, "raster.depth", colour);
+                d.out.normal = attach(into ? into->normal : graph::ImageHandle{}, k_normal, "raster.normal", colour);
+            }
             d.out.triangle_id =
                 attach(into ? into->triangle_id : graph::ImageHandle{}, k_triangle, "raster.triangle_id", colour);
             d.out.barycentric =
@@ -87,7 +100,7 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
                 draw.push.ndc_scale = glm::vec2(2.0 / k.width, 2.0 / k.height);
                 draw.push.near_m = view.near_m;
                 draw.push.triangle_offset = mesh.triangle_offset;
-                if (mesh.uvs.valid() && mesh.albedo.valid()) {
+                if (mesh.uvs.valid() && mesh.albedo.valid() && !view.coverage_only) {
                     draw.uvs = b.read(mesh.uvs);
                     draw.albedo = b.read(mesh.albedo, graph::Access::sampled_read);
                     draw.lighting = b.read(view.lighting);  // an invalid handle fails compile()
@@ -95,7 +108,7 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
                 d.draws.push_back(draw);
             }
         },
-        [pipeline, textured](const Data& d, graph::PassContext& ctx) {
+        [pipeline, textured, coverage](const Data& d, graph::PassContext& ctx) {
             using graph::ColorAttachment;
             auto colour = [&](graph::ImageHandle h, glm::vec4 clear) {
                 ColorAttachment a = ColorAttachment::cleared(h, clear);
@@ -104,12 +117,18 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
             };
             ColorAttachment triangle = ColorAttachment::cleared_uint(d.out.triangle_id, HEADON_RASTER_EMPTY_TRIANGLE);
             triangle.load = d.load;
-            ctx.begin_rendering({colour(d.out.colour, glm::vec4(0, 0, 0, 1)), colour(d.out.depth, glm::vec4(0)),
-                                 colour(d.out.normal, glm::vec4(0)), triangle, colour(d.out.barycentric, glm::vec4(0))},
-                                {.image = d.out.depth_buffer, .clear = 0.0f, .load = d.load});
+            const graph::DepthAttachment depth{.image = d.out.depth_buffer, .clear = 0.0f, .load = d.load};
+            if (d.coverage_only)
+                ctx.begin_rendering({triangle, colour(d.out.barycentric, glm::vec4(0))}, depth);
+            else
+                ctx.begin_rendering({colour(d.out.colour, glm::vec4(0, 0, 0, 1)), colour(d.out.depth, glm::vec4(0)),
+                                     colour(d.out.normal, glm::vec4(0)), triangle, colour(d.out.barycentric, glm::vec4(0))},
+                                    depth);
             for (const Draw& draw : d.draws) {
                 if (!draw.vertex_count) continue;
-                if (draw.albedo.valid())
+                if (d.coverage_only)
+                    ctx.draw(coverage, {draw.positions, draw.triangles, draw.normals}, draw.push, draw.vertex_count);
+                else if (draw.albedo.valid())
                     ctx.draw(textured, {draw.positions, draw.triangles, draw.normals, draw.uvs, draw.lighting, draw.albedo},
                              draw.push, draw.vertex_count);
                 else

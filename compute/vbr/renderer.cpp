@@ -139,7 +139,7 @@ Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::R
                                        .triangle_count = uint32_t(m_rig.mesh.proxy.triangles.size()),
                                        .camera_from_model = glm::mat4(m_rig.depth_to_colour),
                                        .normals = deformed.normals};
-    const raster::RasterTargets targets = raster::add_mesh_raster(graph, {.intrinsics = m_rig.colour}, mesh);
+    const raster::RasterTargets targets = raster::add_mesh_raster(graph, {.intrinsics = m_rig.colour, .coverage_only = true}, mesh);
     const ProxyCoverage coverage{targets.triangle_id, targets.barycentric};
     const graph::BufferHandle background = m_background->import(graph);
 

@@ -24,7 +24,7 @@ class Raster : public headon::test::GpuTest {};
 TEST_F(Raster, ConformanceAgainstRayCasting) {
     graph::TransientPool pool(gpu_context());
     const auto checks = raster::check_raster(gpu_context(), pool);
-    ASSERT_EQ(checks.size(), 6u);  // five geometric checks and the textured colour
+    ASSERT_EQ(checks.size(), 7u);  // five geometric checks, the coverage-only variant, the textured colour
     for (const auto& c : checks) {
         EXPECT_TRUE(c.passed) << c.name << ": max " << c.max_err << " rms " << c.rms_err << " tol " << c.tolerance
                               << " " << c.detail;
