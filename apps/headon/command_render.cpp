@@ -19,6 +19,7 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/frame_sink.h"
 #include "engine/io/image_io.h"
+#include "engine/io/image_mat.h"
 #include "engine/io/image_write.h"
 #include "engine/io/sequence.h"
 #include "engine/util/quoted.h"
@@ -55,10 +56,6 @@ void print_eval_help() {
 int fail(const char* command, const std::string& reason) {
     std::fprintf(stderr, "headon %s: %s\n", command, reason.c_str());
     return 1;
-}
-
-cv::Mat to_mat(const Image<glm::u8vec3>& image) {
-    return cv::Mat(image.height, image.width, CV_8UC3, const_cast<glm::u8vec3*>(image.pixels.data())).clone();
 }
 
 Result<io::Sequence> open_matching_sequence(const fs::path& dir, const io::RigBundle& rig) {
@@ -185,8 +182,8 @@ int run_eval(Args& args) {
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         auto mesh = (*renderer)->render(pool, (*params)[i].pose, vbr::RenderMode::mesh);
         if (!mesh) return fail(command, "frame " + std::to_string(f) + ": " + mesh.error().reason);
-        const cv::Mat truth_mat = to_mat(*colour), ours_mat = to_mat(ours->colour), mesh_mat = to_mat(mesh->colour);
-        const cv::Mat region = vbr::portrait_region(cv::Mat(mask->height, mask->width, CV_8U, mask->pixels.data()));
+        const cv::Mat truth_mat = io::mat_view(*colour), ours_mat = io::mat_view(ours->colour), mesh_mat = io::mat_view(mesh->colour);
+        const cv::Mat region = vbr::portrait_region(io::mat_view(*mask));
         FrameResult r{vbr::compare_images(truth_mat, ours_mat, region), vbr::compare_images(truth_mat, mesh_mat, region), ms};
         if (picture_path) {
             auto encode = [](const cv::Mat& rgb, std::vector<uchar>& png) {

@@ -29,6 +29,13 @@ public:
         std::memcpy(m_pending.data(), values.data(), m_pending.size());
         m_dirty = true;
     }
+    // What the buffer holds (or will hold once the next graph has uploaded it), as T.
+    template <class T>
+    std::vector<T> contents() const {
+        std::vector<T> values(m_pending.size() / sizeof(T));
+        std::memcpy(values.data(), m_pending.data(), values.size() * sizeof(T));
+        return values;
+    }
     graph::BufferHandle import(graph::FrameGraph& graph) {
         graph::BufferHandle handle = graph.import_buffer(m_name, m_buffer);
         if (m_dirty) {

@@ -92,9 +92,11 @@ RasterTargets add_mesh_raster(graph::FrameGraph& graph, const RasterView& view,
                 Draw draw{.positions = b.read(mesh.positions),
                           .triangles = b.read(mesh.triangles),
                           .vertex_count = 3 * mesh.triangle_count};
-                // Without normals the positions stand in for binding 2, which the shader then ignores.
-                draw.normals = mesh.normals.valid() ? b.read(mesh.normals) : draw.positions;
-                draw.push.smooth_normals = mesh.normals.valid() ? 1u : 0u;
+                // Without normals (or with no normal target to fill) the positions stand in for
+                // binding 2, which the shader then ignores.
+                const bool smooth = mesh.normals.valid() && !view.coverage_only;
+                draw.normals = smooth ? b.read(mesh.normals) : draw.positions;
+                draw.push.smooth_normals = smooth ? 1u : 0u;
                 draw.push.camera_from_model = mesh.camera_from_model;
                 draw.push.intrinsics = glm::vec4(float(k.fx), float(k.fy), float(k.cx), float(k.cy));
                 draw.push.ndc_scale = glm::vec2(2.0 / k.width, 2.0 / k.height);

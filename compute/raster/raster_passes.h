@@ -53,8 +53,9 @@ struct RasterView {
     float near_m = 0.05f;  // nearer geometry is clipped
     // shader::ShLighting (144 bytes); required when a mesh is textured.
     graph::BufferHandle lighting;
-    // Only triangle_id, barycentric and depth_buffer (the others stay invalid handles; textures are
-    // ignored): the ids and barycentrics are the full pass's, bit for bit, at a fraction of the cost.
+    // Only triangle_id, barycentric and depth_buffer (the others stay invalid handles; textures and
+    // normals are ignored): the ids and barycentrics are the full pass's, bit for bit, at a fraction
+    // of the cost.
     bool coverage_only = false;
 };
 

@@ -14,6 +14,7 @@
 #include "compute/segmentation/segmentation_metrics.h"
 #include "compute/transfer/transfer.h"
 #include "compute/transfer/transfer_eval.h"
+#include "engine/io/image_mat.h"
 #include "engine/io/rig_bundle.h"
 #include "engine/io/sequence_json.h"
 #include "engine/io/tum_trajectory.h"
@@ -85,23 +86,6 @@ Result<OpenedInputs> open_inputs(const CalibrationInput& input, const fs::path& 
     if (!background) return make_error("--background: " + background.error().reason);
     in.background = std::move(*background);
     return in;
-}
-
-Image<uint8_t> to_image(const cv::Mat& alpha) {
-    Image<uint8_t> image(alpha.cols, alpha.rows);
-    for (int y = 0; y < alpha.rows; ++y)
-        for (int x = 0; x < alpha.cols; ++x) image.pixels[size_t(y) * size_t(alpha.cols) + size_t(x)] = alpha.at<uint8_t>(y, x);
-    return image;
-}
-
-Image<glm::u8vec3> to_rgb_image(const cv::Mat& rgb) {
-    Image<glm::u8vec3> image(rgb.cols, rgb.rows);
-    for (int y = 0; y < rgb.rows; ++y)
-        for (int x = 0; x < rgb.cols; ++x) {
-            const cv::Vec3b c = rgb.at<cv::Vec3b>(y, x);
-            image.pixels[size_t(y) * size_t(rgb.cols) + size_t(x)] = glm::u8vec3(c[0], c[1], c[2]);
-        }
-    return image;
 }
 
 // What the body recording knows of its first frame (synthetic or annotated input), so that
@@ -311,10 +295,10 @@ Result<nlohmann::json> calibrate_rig(gpu::Context& context, const face::FaceMode
         key.color = in.body.dir / in.body.frames[frame].color_file;
         for (uint32_t j = 0; j < io::joint_count; ++j) key.camera_from_part[j] = in.depth_to_color * parts->camera_from_part[i][j];
         bundle.keyframes.push_back(key);
-        alphas.push_back(to_image(segmented->alpha[i]));
+        alphas.push_back(io::grey_image(segmented->alpha[i]));
     }
     for (const Image<uint8_t>& a : alphas) bundle.alphas.push_back(&a);
-    const Image<glm::u8vec3> background_plate = to_rgb_image(loaded->input.background.colour);
+    const Image<glm::u8vec3> background_plate = io::rgb_image(loaded->input.background.colour);
     bundle.background = &background_plate;
     bundle.write_eyes = [&](const fs::path& dir) { return eyes::write_eye_calibration(dir, *eye_calibration, params.eyes.grid); };
     bundle.info = {{"color_camera", camera_json(in.colour)},

@@ -13,6 +13,7 @@
 #include "engine/io/atomic_file.h"
 #include "engine/io/atomic_folder.h"
 #include "engine/io/image_io.h"
+#include "engine/io/image_mat.h"
 #include "engine/io/image_probe.h"
 #include "engine/io/image_write.h"
 #include "engine/io/sequence.h"
@@ -37,12 +38,6 @@ bool near_identity(const glm::dmat4& m) {
 bool same_pinhole(const Intrinsics& a, const Intrinsics& b) {
     return a.width == b.width && a.height == b.height && std::abs(a.fx - b.fx) < 1e-6 && std::abs(a.fy - b.fy) < 1e-6 &&
            std::abs(a.cx - b.cx) < 1e-6 && std::abs(a.cy - b.cy) < 1e-6;
-}
-
-cv::Mat to_mat(const Image<glm::u8vec3>& image) {
-    cv::Mat mat(image.height, image.width, CV_8UC3);
-    std::memcpy(mat.data, image.pixels.data(), image.size_bytes());
-    return mat;
 }
 
 cv::Mat depth_metres(const io::Sequence& sequence, const io::SequenceFrame& frame) {
@@ -146,7 +141,7 @@ Result<LoadedSegmentationInput> load_segmentation_input(const SegmentationSource
 
         auto frame = io::read_frame(*sequence, size_t(index), {.color = true, .depth = out.depth_used});
         if (!frame) return make_error("--sequence: " + frame.error().reason);
-        out.input.colour.push_back(to_mat(frame->color));
+        out.input.colour.push_back(io::mat_view(frame->color).clone());
         if (out.depth_used) out.input.depth_m.push_back(depth_metres(*sequence, *frame));
 
         if (s.with_groundtruth) {
@@ -164,7 +159,7 @@ Result<LoadedSegmentationInput> load_segmentation_input(const SegmentationSource
                                   size_text(camera.width, camera.height));
             auto mask = io::read_grey_png(mask_path);
             if (!mask) return make_error("--groundtruth: " + mask.error().reason);
-            out.truth.push_back(cv::Mat(mask->height, mask->width, CV_8U, mask->pixels.data()).clone());
+            out.truth.push_back(io::mat_view(*mask).clone());
         }
     }
 
@@ -172,7 +167,7 @@ Result<LoadedSegmentationInput> load_segmentation_input(const SegmentationSource
     for (size_t i = 0; i < background->frames.size(); ++i) {
         auto frame = io::read_frame(*background, i, {.color = true, .depth = out.depth_used});
         if (!frame) return make_error("--background: " + frame.error().reason);
-        background_colour.push_back(to_mat(frame->color));
+        background_colour.push_back(io::mat_view(frame->color).clone());
         if (out.depth_used) background_depth_m.push_back(depth_metres(*background, *frame));
     }
     out.input.background = median_background(background_colour, background_depth_m);

@@ -27,8 +27,8 @@ Result<passes::PersistentBuffer> persistent(gpu::Context& context, const std::ve
     return buffer;
 }
 
-}  // namespace
-
+// A keyframe's colour with its alpha matte in A, as the composite pass reads it. Errors name the
+// file: unreadable, truncated, or of another size than `camera`.
 Result<std::vector<uint32_t>> load_keyframe_words(const io::RigKeyframe& key, const Intrinsics& camera) {
     auto colour = io::read_color(key.color);
     if (!colour) return colour.error();
@@ -43,6 +43,8 @@ Result<std::vector<uint32_t>> load_keyframe_words(const io::RigKeyframe& key, co
         words[i] = (pack_rgba_word(colour->pixels[i]) & 0x00FFFFFFu) | uint32_t(alpha->pixels[i]) << 24;
     return words;
 }
+
+}  // namespace
 
 Renderer::Renderer(gpu::Context& context, const io::RigBundle& rig, body::RigGpu deform, const RendererParams& params)
     : m_context(&context), m_rig(rig), m_deform(std::move(deform)), m_retrieval([&] {
@@ -119,8 +121,7 @@ Result<std::array<graph::BufferHandle, part_count>> Renderer::import_keyframes(g
         for (uint32_t q = p; q < part_count; ++q)
             if (wanted[q] == wanted[p]) slot_of[q] = int(s);
     }
-    std::array<graph::BufferHandle, part_count> imported{};
-    std::array<graph::BufferHandle, part_count> by_slot{};
+    std::array<graph::BufferHandle, part_count> by_slot{}, imported{};
     for (uint32_t s = 0; s < part_count; ++s)
         if (needed[s]) by_slot[s] = m_slots[s]->import(graph);
     for (uint32_t p = 0; p < part_count; ++p) imported[p] = by_slot[size_t(slot_of[p])];
@@ -137,8 +138,7 @@ Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::R
     const raster::MeshRasterInput mesh{.positions = deformed.positions,
                                        .triangles = proxy.triangles,
                                        .triangle_count = uint32_t(m_rig.mesh.proxy.triangles.size()),
-                                       .camera_from_model = glm::mat4(m_rig.depth_to_colour),
-                                       .normals = deformed.normals};
+                                       .camera_from_model = glm::mat4(m_rig.depth_to_colour)};
     const raster::RasterTargets targets = raster::add_mesh_raster(graph, {.intrinsics = m_rig.colour, .coverage_only = true}, mesh);
     const ProxyCoverage coverage{targets.triangle_id, targets.barycentric};
     const graph::BufferHandle background = m_background->import(graph);
@@ -169,11 +169,9 @@ Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::R
                 frame.field.resize(bytes / sizeof(glm::vec4));
                 std::memcpy(frame.field.data(), data, frame.field.size() * sizeof(glm::vec4));
             });
-            for (uint32_t p = 0; p < part_count; ++p) {
-                auto words = load_keyframe_words(m_rig.keyframes[frame.keyframes[p]], m_rig.colour);
-                if (!words) return words.error();
-                frame.keyframe_words[p] = std::move(*words);
-            }
+            for (uint32_t p = 0; p < part_count; ++p)
+                for (uint32_t s = 0; s < part_count; ++s)
+                    if (m_slot_keyframe[s] == long(frame.keyframes[p])) frame.keyframe_words[p] = m_slots[s]->contents<uint32_t>();
         }
         const graph::BufferHandle extended = add_field_extension(graph, field, {size.width, size.height, part_count}, "vbr.extend");
         image = add_composite(graph, extended, *keyframes, background, size);

@@ -65,8 +65,4 @@ private:
     KeyframeRetrieval m_retrieval;
 };
 
-// A keyframe's colour with its alpha matte in A, as the composite pass reads it. Errors name the
-// file: unreadable, truncated, or of another size than `camera`.
-Result<std::vector<uint32_t>> load_keyframe_words(const io::RigKeyframe& key, const Intrinsics& camera);
-
 }  // namespace headon::vbr

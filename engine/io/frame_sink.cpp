@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "engine/io/image_mat.h"
 #include "engine/io/image_write.h"
 #include "engine/util/quoted.h"
 
@@ -73,8 +74,8 @@ Result<void> FrameSink::write(const Image<glm::u8vec3>& frame) {
     if (frame.width != m_width || frame.height != m_height)
         return make_error(quoted(m_path) + ": a frame of another size than the first");
     if (m_video) {
-        cv::Mat rgb(frame.height, frame.width, CV_8UC3, const_cast<glm::u8vec3*>(frame.pixels.data())), bgr;
-        cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+        cv::Mat bgr;
+        cv::cvtColor(mat_view(frame), bgr, cv::COLOR_RGB2BGR);
         m_video->write(bgr);
     } else {
         char name[32];
