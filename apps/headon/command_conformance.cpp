@@ -18,6 +18,7 @@
 #include "compute/conformance/inputs.h"
 #include "compute/face/face_conformance.h"
 #include "compute/facefit/facefit_conformance.h"
+#include "compute/facetrack/track_conformance.h"
 #include "compute/transfer/transfer_conformance.h"
 #include "compute/face/face_model_file.h"
 #include "compute/face/ict_convert.h"
@@ -81,6 +82,7 @@ int run_conformance(Args& args) {
     }
     add(face::check_face_kernels(*gpu, pool, *model));
     add(facefit::check_facefit_kernels(*gpu, pool, *model));
+    add(facetrack::check_facetrack_kernels(*gpu, pool, *model));
     add(transfer::check_transfer_kernels(*gpu, pool, *model));
     add(body::check_body_kernels(*gpu, pool));  // a synthetic rig: needs no data
     add(vbr::check_field_extension(*gpu, pool));  // synthetic fields: needs no data

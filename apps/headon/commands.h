@@ -78,6 +78,7 @@ int run_rig(Args& args);        // `rig inspect RIGDIR`: summary and pictures of
 int run_render(Args& args);     // the target re-rendered from its rig (issue 10)
 int run_eval(Args& args);       // `eval render`: self-reenactment against a synthetic actor's frames
 int run_params(Args& args);     // the studio's ground truth → render parameters (issue 10, item 3)
+int run_track(Args& args);      // source tracking (issue 11): face pose and expression per frame
 void print_capture_devices();
 
 }  // namespace headon::cli

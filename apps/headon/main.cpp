@@ -34,6 +34,7 @@ void print_usage() {
         "  render --rig RIGDIR (--params FILE.jsonl | --groundtruth SEQDIR) --out OUT.mp4|DIR   the target re-rendered\n"
         "  eval render --rig RIGDIR --groundtruth SEQDIR   self-reenactment against a synthetic actor's frames\n"
         "  params --groundtruth SEQDIR --rig RIGDIR --out FILE.jsonl   the studio's truth as render parameters\n"
+        "  track --sequence DIR [--out FILE.jsonl] [--groundtruth]   source tracking (see `headon track --help`)\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
     if (command == "render") return headon::cli::run_render(args);
     if (command == "eval") return headon::cli::run_eval(args);
     if (command == "params") return headon::cli::run_params(args);
+    if (command == "track") return headon::cli::run_track(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;

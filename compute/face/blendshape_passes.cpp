@@ -146,6 +146,33 @@ BufferHandle add_blendshapes(graph::FrameGraph& graph, const FaceModelBuffers& m
         .out;
 }
 
+BufferHandle add_blendshapes_window(graph::FrameGraph& graph, const FaceModelBuffers& model, BufferHandle base,
+                                    BufferHandle coefficients, uint32_t first_group, BufferHandle into) {
+    shader::BlendshapePush push{};
+    push.vertex_count = model.vertex_count;
+    push.first_group = first_group;
+    const gpu::ComputePipeline* pipeline =
+        graph.compute_pipeline(storage_buffers_pipeline("face/blendshapes_window", 5, sizeof(push)));
+    struct Data {
+        BufferHandle base, deltas, coefficients, scales, out;
+    };
+    return graph
+        .add_pass<Data>(
+            "face.blendshapes_window", PassKind::compute,
+            [&](PassBuilder& b, Data& d) {
+                d.base = b.read(base);
+                d.deltas = b.read(model.deltas);
+                d.coefficients = b.read(coefficients);
+                d.scales = b.read(model.scales);
+                d.out = write_output(b, into, VkDeviceSize(model.vertex_count) * 16, "face.positions");
+            },
+            [pipeline, push](const Data& d, PassContext& ctx) {
+                ctx.dispatch(pipeline, {d.base, d.deltas, d.coefficients, d.scales, d.out}, push,
+                             groups_for(push.vertex_count));
+            })
+        .out;
+}
+
 BufferHandle add_triangle_normals(graph::FrameGraph& graph, const FaceModelBuffers& model, BufferHandle positions) {
     shader::FaceTrianglePush push{};
     push.triangle_count = model.triangle_count;

@@ -62,6 +62,12 @@ std::vector<float> pack_coefficients(const FaceModel& model, std::span<const flo
 // The single passes; `into` (optional) is a persistent buffer to write instead of a transient.
 graph::BufferHandle add_blendshapes(graph::FrameGraph& graph, const FaceModelBuffers& model,
                                     graph::BufferHandle coefficients, graph::BufferHandle into = {});
+// base + the HEADON_FACE_WINDOW_GROUPS target groups from first_group on: with `base` the model at
+// the targets before the window (add_blendshapes of coefficients zeroed from 8·first_group on), the
+// same mesh as add_blendshapes of all of `coefficients`, for fewer loads (a tracker's fixed identity).
+graph::BufferHandle add_blendshapes_window(graph::FrameGraph& graph, const FaceModelBuffers& model,
+                                           graph::BufferHandle base, graph::BufferHandle coefficients,
+                                           uint32_t first_group, graph::BufferHandle into = {});
 // The triangle normals: triangle_count vec4 (xyz unnormalised, length = 2 · area).
 graph::BufferHandle add_triangle_normals(graph::FrameGraph& graph, const FaceModelBuffers& model,
                                          graph::BufferHandle positions);

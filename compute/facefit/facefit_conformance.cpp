@@ -86,8 +86,11 @@ FitScene make_fit_scene(const face::FaceModel& model, uint32_t seed) {
 
 
 std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::TransientPool& pool,
-                                         const face::FaceModel& model, uint32_t seed) {
-    const std::string suffix = ".seed" + std::to_string(seed);
+                                         const face::FaceModel& model, uint32_t seed, const FitLayout& layout) {
+    // The tracker's layout: its narrow rows, and the identity frozen at the truth's.
+    const bool tracker = layout.first_group != 0 || layout.row_vec4s != HEADON_FIT_ROW_VEC4S;
+    const std::string suffix = std::string(tracker ? ".track" : "") + ".seed" + std::to_string(seed);
+    const uint32_t columns = layout.columns();
     std::vector<Check> checks;
     auto failed = [&](const std::string& reason) {
         checks.push_back({"facefit" + suffix, INFINITY, INFINITY, 0, false, "", reason});
@@ -104,9 +107,14 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
     shader::FaceFitState initial{};
     initial.candidate_pose = glm::mat4(start_pose);
     initial.accepted_pose = initial.candidate_pose;
-    const std::vector<float> start_coefficients = face::pack_coefficients(model, {}, {});
+    std::vector<float> start_identity;
+    if (tracker)
+        for (uint32_t t = 0; t < model.identity_count; ++t) start_identity.push_back(float(scene.truth[t]));
+    const std::vector<float> start_coefficients = face::pack_coefficients(model, start_identity, {});
     FaceFitParams params;
     shader::FitSolvePush solve = solve_push(model, params, stage, true);
+    solve.first_target = layout.first_target();
+    solve.frozen_targets = tracker ? model.identity_count : 0;
 
     std::vector<glm::vec4> positions, normals;
     std::vector<shader::FitConstraint> constraints;
@@ -117,20 +125,21 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
         graph::FrameGraph g(&context, &pool);
         face::FaceModelBuffers model_buffers = gpu_model->import(g);
         const FitProblemBuffers problem_buffers = upload_fit_problem(g, problem);
-        SolveBuffers buffers = create_solve_buffers(g, initial, start_coefficients);
+        SolveBuffers buffers = create_solve_buffers(g, initial, start_coefficients, layout);
         const face::FaceMesh mesh = face::add_face_evaluation(g, model_buffers, buffers.coefficients);
         const BufferHandle landmarks = gpu_run::upload(g, "facefit.landmarks", landmark_constraints(problem, 20.0f));
         const BufferHandle c = add_closest_points(g, problem_buffers, buffers.state, mesh, landmarks,
                                                   closest_point_push(problem, stage), "");
-        const BufferHandle j = add_jacobian_rows(g, model_buffers, problem_buffers, buffers.state, mesh.positions, c, "");
+        const BufferHandle j =
+            add_jacobian_rows(g, model_buffers, problem_buffers, buffers.state, mesh.positions, c, "", layout);
         const BufferHandle n =
-            add_normal_equations(g, j, problem.constraint_count() * HEADON_FIT_ROWS_PER_CONSTRAINT, "");
+            add_normal_equations(g, j, problem.constraint_count() * HEADON_FIT_ROWS_PER_CONSTRAINT, "", layout);
         gpu_run::read_into(g, "readback.facefit.positions", mesh.positions, positions);
         gpu_run::read_into(g, "readback.facefit.normals", mesh.normals, normals);
         gpu_run::read_into(g, "readback.facefit.constraints", c, constraints);
         gpu_run::read_into(g, "readback.facefit.rows", j, rows);
         gpu_run::read_into(g, "readback.facefit.gram", n, gram);
-        add_lm_solve(g, buffers, n, solve, "");
+        add_lm_solve(g, buffers, n, solve, "", layout);
         gpu_run::read_into(g, "readback.facefit.coefficients", buffers.coefficients, coefficients);
         g.add_readback("readback.facefit.state", buffers.state, [&state](const std::byte* data, size_t size) {
             if (size >= sizeof(state)) std::memcpy(&state, data, sizeof(state));
@@ -142,8 +151,8 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
                    g.profile().stage_ms("facefit.solve")};
     }
     const size_t row_count = size_t(problem.constraint_count()) * HEADON_FIT_ROWS_PER_CONSTRAINT;
-    if (constraints.size() != problem.constraint_count() || rows.size() != row_count * HEADON_FIT_COLUMNS ||
-        gram.size() != size_t(HEADON_FIT_COLUMNS) * HEADON_FIT_COLUMNS || positions.size() != model.vertex_count())
+    if (constraints.size() != problem.constraint_count() || rows.size() != row_count * columns ||
+        gram.size() != size_t(columns) * columns || positions.size() != model.vertex_count())
         return failed("readback size mismatch");
 
     // Closest points, from the GPU's positions and normals.
@@ -183,24 +192,24 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
     std::vector<reference::Constraint> gpu_constraints;
     for (const auto& c : constraints) gpu_constraints.push_back(to_double(c));
     const std::vector<double> cpu_rows =
-        reference::jacobian_rows(model, pose_f, gpu_positions, problem.constraint_vertices, gpu_constraints);
+        reference::jacobian_rows(model, pose_f, gpu_positions, problem.constraint_vertices, gpu_constraints, layout);
     ErrorStats jacobian;
     for (size_t r = 0; r < row_count; ++r) {
         double scale = 0;
-        for (uint32_t k = 0; k < HEADON_FIT_COLUMNS; ++k) scale = std::max(scale, std::abs(cpu_rows[r * HEADON_FIT_COLUMNS + k]));
+        for (uint32_t k = 0; k < columns; ++k) scale = std::max(scale, std::abs(cpu_rows[r * columns + k]));
         if (scale == 0) continue;
-        for (uint32_t k = 0; k < HEADON_FIT_COLUMNS; ++k)
-            jacobian.add((double(rows[r * HEADON_FIT_COLUMNS + k]) - cpu_rows[r * HEADON_FIT_COLUMNS + k]) / scale);
+        for (uint32_t k = 0; k < columns; ++k)
+            jacobian.add((double(rows[r * columns + k]) - cpu_rows[r * columns + k]) / scale);
     }
     checks.push_back(jacobian.check("facefit.jacobian" + suffix, k_jacobian_tol, "relative",
-                                    std::to_string(row_count) + " rows of " + std::to_string(HEADON_FIT_COLUMNS)));
+                                    std::to_string(row_count) + " rows of " + std::to_string(columns)));
 
     // Normal equations, from the GPU's rows.
     const std::vector<double> rows_d(rows.begin(), rows.end());
-    const std::vector<double> cpu_gram = reference::normal_equations(rows_d);
+    const std::vector<double> cpu_gram = reference::normal_equations(rows_d, columns);
     const std::vector<double> gpu_gram(gram.begin(), gram.end());
     ErrorStats normal;
-    const uint32_t n = HEADON_FIT_COLUMNS;
+    const uint32_t n = columns;
     for (uint32_t i = 0; i < n; ++i)
         for (uint32_t j = 0; j < n; ++j) {
             const double scale = std::sqrt(cpu_gram[i * n + i] * cpu_gram[j * n + j]);
@@ -214,11 +223,13 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
     reference::LmState cpu;
     cpu.accepted_pose = cpu.candidate_pose = pose_f;
     cpu.accepted.assign(HEADON_FACE_MAX_TARGETS, 0.0);
-    cpu.candidate_coefficients.assign(HEADON_FACE_MAX_TARGETS, 0.0);
+    for (size_t t = 0; t < start_identity.size(); ++t) cpu.accepted[t] = double(start_identity[t]);
+    cpu.candidate_coefficients = cpu.accepted;
     reference::lm_step(cpu, gpu_gram,
                        {.identity_count = solve.identity_count, .expression_count = solve.expression_count,
                         .identity_weight = solve.identity_weight, .expression_weight = solve.expression_weight,
-                        .first_iteration = true, .lambda_initial = solve.lambda_initial});
+                        .first_iteration = true, .lambda_initial = solve.lambda_initial,
+                        .frozen_targets = solve.frozen_targets, .layout = layout});
     // The step in pose (rotation vector of ΔR, Δt) and coefficients, GPU against CPU.
     const glm::dmat4 gpu_pose(state.candidate_pose);
     std::vector<double> step_cpu, step_gpu;
@@ -233,8 +244,10 @@ std::vector<Check> check_facefit_kernels(gpu::Context& context, graph::Transient
         step_gpu.insert(step_gpu.end(), {w_gpu[k], t_gpu[k]});
     }
     for (uint32_t t = 0; t < model.target_count(); ++t) {
-        step_cpu.push_back(cpu.candidate_coefficients[t]);
-        step_gpu.push_back(coefficients.size() > t ? double(coefficients[t]) : NAN);
+        // Steps, not values: a frozen identity's values would hide the expressions' steps.
+        const double start = t < start_coefficients.size() ? double(start_coefficients[t]) : 0.0;
+        step_cpu.push_back(cpu.candidate_coefficients[t] - start);
+        step_gpu.push_back(coefficients.size() > t ? double(coefficients[t]) - start : NAN);
     }
     double largest = 0;
     for (double v : step_cpu) largest = std::max(largest, std::abs(v));

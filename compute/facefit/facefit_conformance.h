@@ -32,8 +32,11 @@ struct FitScene {
 };
 FitScene make_fit_scene(const face::FaceModel& model, uint32_t seed);
 
+// With the tracker's layout (facefit::tracker_fit_layout) the checks are named facefit.*.track and
+// the identity is frozen at the scene's truth, as the tracker runs them.
 std::vector<conformance::Check> check_facefit_kernels(gpu::Context& context, graph::TransientPool& pool,
-                                                      const face::FaceModel& model, uint32_t seed = 1);
+                                                      const face::FaceModel& model, uint32_t seed = 1,
+                                                      const FitLayout& layout = {});
 
 // GPU milliseconds per pass of the last check_facefit_kernels run (for tests and benchmarks).
 struct FaceFitKernelTimes {

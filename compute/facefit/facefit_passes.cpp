@@ -24,8 +24,11 @@ uint32_t gram_chunks(uint32_t row_count) {
 
 glm::uvec3 groups_for(uint32_t items) { return {(items + HEADON_FIT_WORKGROUP - 1) / HEADON_FIT_WORKGROUP, 1, 1}; }
 
-constexpr VkDeviceSize k_gram_bytes = VkDeviceSize(HEADON_FIT_COLUMNS) * HEADON_FIT_COLUMNS * sizeof(float);
-constexpr VkDeviceSize k_scratch_bytes = VkDeviceSize(HEADON_FIT_UNKNOWNS + 1) * HEADON_FIT_UNKNOWNS * sizeof(float);
+VkDeviceSize gram_bytes(const FitLayout& layout) { return VkDeviceSize(layout.columns()) * layout.columns() * sizeof(float); }
+VkDeviceSize scratch_bytes(const FitLayout& layout) {
+    return VkDeviceSize(layout.unknowns() + 1) * layout.unknowns() * sizeof(float);
+}
+std::string shader(const FitLayout& layout, const char* name) { return std::string(layout.shader_stage) + "/" + name; }
 
 }  // namespace
 
@@ -117,17 +120,18 @@ BufferHandle add_closest_points(graph::FrameGraph& graph, const FitProblemBuffer
 
 BufferHandle add_jacobian_rows(graph::FrameGraph& graph, const face::FaceModelBuffers& model,
                                const FitProblemBuffers& problem, BufferHandle state, BufferHandle positions,
-                               BufferHandle constraints, const std::string& suffix) {
+                               BufferHandle constraints, const std::string& suffix, const FitLayout& layout) {
     shader::JacobianPush push{};
     push.constraint_count = problem.dense_count + problem.landmark_count;
     push.vertex_count = model.vertex_count;
-    const gpu::ComputePipeline* pipeline =
-        graph.compute_pipeline(storage_buffers_pipeline("facefit/jacobian", 7, sizeof(push)));
+    push.first_group = layout.first_group;
+    const std::string name = shader(layout, "jacobian");
+    const gpu::ComputePipeline* pipeline = graph.compute_pipeline(storage_buffers_pipeline(name.c_str(), 7, sizeof(push)));
     struct Data {
         BufferHandle state, positions, vertices, constraints, deltas, scales, out;
     };
     const VkDeviceSize bytes = VkDeviceSize(push.constraint_count) * HEADON_FIT_ROWS_PER_CONSTRAINT *
-                               HEADON_FIT_COLUMNS * sizeof(float);
+                               layout.columns() * sizeof(float);
     return graph
         .add_pass<Data>(
             "facefit.jacobian" + suffix, PassKind::compute,
@@ -148,15 +152,17 @@ BufferHandle add_jacobian_rows(graph::FrameGraph& graph, const face::FaceModelBu
 }
 
 BufferHandle add_normal_equations(graph::FrameGraph& graph, BufferHandle rows, uint32_t row_count,
-                                  const std::string& suffix) {
+                                  const std::string& suffix, const FitLayout& layout) {
     shader::NormalEquationsPush push{};
     push.row_count = row_count;
     push.rows_per_chunk = HEADON_FIT_ROWS_PER_CHUNK;
     const uint32_t chunks = gram_chunks(row_count);
+    const std::string partial_name = shader(layout, "normal_equations"), sum_name = shader(layout, "gram_sum");
     const gpu::ComputePipeline* partial_pipeline =
-        graph.compute_pipeline(storage_buffers_pipeline("facefit/normal_equations", 2, sizeof(push)));
-    const gpu::ComputePipeline* sum_pipeline =
-        graph.compute_pipeline(storage_buffers_pipeline("facefit/gram_sum", 2, sizeof(push)));
+        graph.compute_pipeline(storage_buffers_pipeline(partial_name.c_str(), 2, sizeof(push)));
+    const gpu::ComputePipeline* sum_pipeline = graph.compute_pipeline(storage_buffers_pipeline(sum_name.c_str(), 2, sizeof(push)));
+    const uint32_t blocks = layout.upper_blocks();
+    const VkDeviceSize gram_size = gram_bytes(layout);
     struct Data {
         BufferHandle in, out;
     };
@@ -166,12 +172,11 @@ BufferHandle add_normal_equations(graph::FrameGraph& graph, BufferHandle rows, u
                 "facefit.normal_equations" + suffix, PassKind::compute,
                 [&](PassBuilder& b, Data& d) {
                     d.in = b.read(rows);
-                    d.out = b.write(b.create_buffer({.size = VkDeviceSize(chunks) * HEADON_FIT_UPPER_BLOCKS * 16 *
-                                                             sizeof(float),
-                                                     .name = "facefit.gram_partials"}));
+                    d.out = b.write(b.create_buffer(
+                        {.size = VkDeviceSize(chunks) * blocks * 16 * sizeof(float), .name = "facefit.gram_partials"}));
                 },
-                [partial_pipeline, push, chunks](const Data& d, PassContext& ctx) {
-                    ctx.dispatch(partial_pipeline, {d.in, d.out}, push, {groups_for(HEADON_FIT_UPPER_BLOCKS).x, chunks, 1});
+                [partial_pipeline, push, chunks, blocks](const Data& d, PassContext& ctx) {
+                    ctx.dispatch(partial_pipeline, {d.in, d.out}, push, {groups_for(blocks).x, chunks, 1});
                 })
             .out;
     return graph
@@ -179,32 +184,32 @@ BufferHandle add_normal_equations(graph::FrameGraph& graph, BufferHandle rows, u
             "facefit.gram_sum" + suffix, PassKind::compute,
             [&](PassBuilder& b, Data& d) {
                 d.in = b.read(partials);
-                d.out = b.write(b.create_buffer({.size = k_gram_bytes, .name = "facefit.gram"}));
+                d.out = b.write(b.create_buffer({.size = gram_size, .name = "facefit.gram"}));
             },
-            [sum_pipeline, push](const Data& d, PassContext& ctx) {
-                ctx.dispatch(sum_pipeline, {d.in, d.out}, push, groups_for(HEADON_FIT_UPPER_BLOCKS * 16));
+            [sum_pipeline, push, blocks](const Data& d, PassContext& ctx) {
+                ctx.dispatch(sum_pipeline, {d.in, d.out}, push, groups_for(blocks * 16));
             })
         .out;
 }
 
 SolveBuffers create_solve_buffers(graph::FrameGraph& graph, const shader::FaceFitState& initial_state,
-                                  const std::vector<float>& initial_coefficients) {
+                                  const std::vector<float>& initial_coefficients, const FitLayout& layout) {
     SolveBuffers b;
     b.state = graph.upload_new_buffer("facefit.state", &initial_state, sizeof(initial_state));
     b.coefficients = gpu_run::upload(graph, "facefit.coefficients", initial_coefficients);
     // Written by the first (accepting) solve before anything reads them; zeroed so that no pass
     // reads a transient nothing wrote.
-    const std::vector<float> zero_gram(size_t(k_gram_bytes / sizeof(float)), 0.0f);
-    const std::vector<float> zero_scratch(size_t(k_scratch_bytes / sizeof(float)), 0.0f);
+    const std::vector<float> zero_gram(size_t(gram_bytes(layout) / sizeof(float)), 0.0f);
+    const std::vector<float> zero_scratch(size_t(scratch_bytes(layout) / sizeof(float)), 0.0f);
     b.accepted_gram = gpu_run::upload(graph, "facefit.accepted_gram", zero_gram);
     b.scratch = gpu_run::upload(graph, "facefit.scratch", zero_scratch);
     return b;
 }
 
 void add_lm_solve(graph::FrameGraph& graph, SolveBuffers& buffers, BufferHandle gram, const shader::FitSolvePush& push,
-                  const std::string& suffix) {
-    const gpu::ComputePipeline* pipeline =
-        graph.compute_pipeline(storage_buffers_pipeline("facefit/solve", 5, sizeof(push)));
+                  const std::string& suffix, const FitLayout& layout) {
+    const std::string name = shader(layout, "solve");
+    const gpu::ComputePipeline* pipeline = graph.compute_pipeline(storage_buffers_pipeline(name.c_str(), 5, sizeof(push)));
     struct Data {
         BufferHandle state, gram, accepted_gram, scratch, coefficients;
     };

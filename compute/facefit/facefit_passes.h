@@ -21,6 +21,7 @@
 #include "common/facefit_interface.h"
 #include "compute/face/blendshape_passes.h"
 #include "compute/facefit/facefit_params.h"
+#include "compute/facefit/fit_layout.h"
 #include "compute/facefit/proxy_grid.h"
 
 namespace headon::facefit {
@@ -65,22 +66,23 @@ graph::BufferHandle add_closest_points(graph::FrameGraph& graph, const FitProble
 graph::BufferHandle add_jacobian_rows(graph::FrameGraph& graph, const face::FaceModelBuffers& model,
                                       const FitProblemBuffers& problem, graph::BufferHandle state,
                                       graph::BufferHandle positions, graph::BufferHandle constraints,
-                                      const std::string& suffix);
-// The full HEADON_FIT_COLUMNS² Gram matrix (row-major): two passes, normal_equations and gram_sum.
+                                      const std::string& suffix, const FitLayout& layout = {});
+// The full layout.columns()² Gram matrix (row-major): two passes, normal_equations and gram_sum.
 graph::BufferHandle add_normal_equations(graph::FrameGraph& graph, graph::BufferHandle rows, uint32_t row_count,
-                                         const std::string& suffix);
+                                         const std::string& suffix, const FitLayout& layout = {});
 
 // The solve's read-write buffers; add_lm_solve advances every handle to its next version.
 struct SolveBuffers {
     graph::BufferHandle state;          // FaceFitState
     graph::BufferHandle coefficients;   // the candidate's, HEADON_FACE_MAX_TARGETS floats
-    graph::BufferHandle accepted_gram;  // HEADON_FIT_COLUMNS² floats
-    graph::BufferHandle scratch;        // (HEADON_FIT_UNKNOWNS + 1) · HEADON_FIT_UNKNOWNS floats
+    graph::BufferHandle accepted_gram;  // layout.columns()² floats
+    graph::BufferHandle scratch;        // (layout.unknowns() + 1) · layout.unknowns() floats
 };
 SolveBuffers create_solve_buffers(graph::FrameGraph& graph, const shader::FaceFitState& initial_state,
-                                  const std::vector<float>& initial_coefficients);
+                                  const std::vector<float>& initial_coefficients, const FitLayout& layout = {});
+// push.first_target must be layout.first_target().
 void add_lm_solve(graph::FrameGraph& graph, SolveBuffers& buffers, graph::BufferHandle gram,
-                  const shader::FitSolvePush& push, const std::string& suffix);
+                  const shader::FitSolvePush& push, const std::string& suffix, const FitLayout& layout = {});
 
 // Every stage and iteration of `params`, from the parameters in `buffers` (the candidate = the
 // start). On return buffers.state holds the best evaluated parameters (accepted_pose, accepted[]).

@@ -12,21 +12,26 @@ namespace headon::facefit::reference {
 
 namespace {
 
-constexpr uint32_t k_columns = HEADON_FIT_COLUMNS;
-constexpr uint32_t k_unknowns = HEADON_FIT_UNKNOWNS;
 constexpr uint32_t k_residual = HEADON_FIT_RESIDUAL_COLUMN;
 
 uint32_t column_of(uint32_t u) { return u < 6 ? u : u + 2; }
 
-double regulariser(uint32_t u, const LmRule& rule) {
-    if (u < 6) return 0.0;
-    const uint32_t t = u - 6;
+double target_weight(uint32_t t, const LmRule& rule) {
     if (t < rule.identity_count) return rule.identity_weight;
     if (t < rule.identity_count + rule.expression_count) return rule.expression_weight;
     return 0.0;
 }
 
-bool unused(uint32_t u, const LmRule& rule) { return u >= 6 + rule.identity_count + rule.expression_count; }
+// Unknown u ≥ 6 is target layout.first_target() + u − 6, as in glsl/facefit/solve_body.glsl.
+double regulariser(uint32_t u, const LmRule& rule) {
+    return u < 6 ? 0.0 : target_weight(rule.layout.first_target() + u - 6, rule);
+}
+
+bool unused(uint32_t u, const LmRule& rule) {
+    if (u < 6) return false;
+    const uint32_t t = rule.layout.first_target() + u - 6;
+    return t >= rule.identity_count + rule.expression_count || t < rule.frozen_targets;
+}
 
 }  // namespace
 
@@ -68,8 +73,9 @@ std::vector<Constraint> closest_points(const glm::dmat4& pose, std::span<const g
 
 std::vector<double> jacobian_rows(const face::FaceModel& model, const glm::dmat4& pose,
                                   std::span<const glm::dvec3> positions, std::span<const uint32_t> constraint_vertices,
-                                  std::span<const Constraint> constraints) {
-    std::vector<double> rows(constraints.size() * HEADON_FIT_ROWS_PER_CONSTRAINT * k_columns, 0.0);
+                                  std::span<const Constraint> constraints, const FitLayout& layout) {
+    const uint32_t columns = layout.columns();
+    std::vector<double> rows(constraints.size() * HEADON_FIT_ROWS_PER_CONSTRAINT * columns, 0.0);
     const glm::dmat3 R(pose);
     const glm::dvec3 t(pose[3]);
     for (size_t i = 0; i < constraints.size(); ++i) {
@@ -83,36 +89,40 @@ std::vector<double> jacobian_rows(const face::FaceModel& model, const glm::dmat4
             glm::dvec3 w = b * c.normal[k] * c.normal;
             w[k] += a;
             const glm::dvec3 u = glm::transpose(R) * w;
-            double* row = &rows[(i * HEADON_FIT_ROWS_PER_CONSTRAINT + size_t(k)) * k_columns];
+            double* row = &rows[(i * HEADON_FIT_ROWS_PER_CONSTRAINT + size_t(k)) * columns];
             const glm::dvec3 rotation = glm::cross(rm, w);
             for (int j = 0; j < 3; ++j) {
                 row[j] = rotation[j];
                 row[3 + j] = w[j];
             }
             row[k_residual] = glm::dot(w, e);
-            for (uint32_t target = 0; target < model.target_count(); ++target)
-                row[HEADON_FIT_FIRST_TARGET_COLUMN + target] = glm::dot(u, model.delta(target, v));
+            for (uint32_t slot = 0; slot < layout.unknowns() - 6; ++slot) {
+                const uint32_t target = layout.first_target() + slot;
+                if (target < model.target_count())
+                    row[HEADON_FIT_FIRST_TARGET_COLUMN + slot] = glm::dot(u, model.delta(target, v));
+            }
         }
     }
     return rows;
 }
 
-std::vector<double> normal_equations(std::span<const double> rows) {
-    std::vector<double> gram(size_t(k_columns) * k_columns, 0.0);
-    for (size_t r = 0; r + k_columns <= rows.size(); r += k_columns) {
+std::vector<double> normal_equations(std::span<const double> rows, uint32_t columns) {
+    std::vector<double> gram(size_t(columns) * columns, 0.0);
+    for (size_t r = 0; r + columns <= rows.size(); r += columns) {
         const double* row = &rows[r];
-        for (uint32_t i = 0; i < k_columns; ++i) {
+        for (uint32_t i = 0; i < columns; ++i) {
             if (row[i] == 0.0) continue;
-            for (uint32_t j = 0; j < k_columns; ++j) gram[size_t(i) * k_columns + j] += row[i] * row[j];
+            for (uint32_t j = 0; j < columns; ++j) gram[size_t(i) * columns + j] += row[i] * row[j];
         }
     }
     return gram;
 }
 
 double candidate_energy(std::span<const double> gram, std::span<const double> coefficients, const LmRule& rule) {
-    double energy = gram[size_t(k_residual) * k_columns + k_residual];
+    const uint32_t columns = rule.layout.columns();
+    double energy = gram[size_t(k_residual) * columns + k_residual];
     for (uint32_t t = 0; t < rule.identity_count + rule.expression_count; ++t)
-        energy += regulariser(6 + t, rule) * coefficients[t] * coefficients[t];
+        energy += target_weight(t, rule) * coefficients[t] * coefficients[t];
     return energy;
 }
 
@@ -142,13 +152,14 @@ void lm_step(LmState& state, std::span<const double> gram, const LmRule& rule) {
         return;
     }
     const std::vector<double>& G = state.accepted_gram;
-    auto g = [&](uint32_t r, uint32_t c) { return G[size_t(r) * k_columns + c]; };
+    const uint32_t columns = rule.layout.columns(), unknowns = rule.layout.unknowns(), first = rule.layout.first_target();
+    auto g = [&](uint32_t r, uint32_t c) { return G[size_t(r) * columns + c]; };
     auto diagonal = [&](uint32_t u) { return g(column_of(u), column_of(u)) + regulariser(u, rule); };
 
-    const int n = int(k_unknowns);
+    const int n = int(unknowns);
     cv::Mat S(n, n, CV_64F), rhs(n, 1, CV_64F);
-    for (uint32_t u = 0; u < k_unknowns; ++u) {
-        for (uint32_t v = 0; v < k_unknowns; ++v) {
+    for (uint32_t u = 0; u < unknowns; ++u) {
+        for (uint32_t v = 0; v < unknowns; ++v) {
             double value;
             if (unused(u, rule) || unused(v, rule))
                 value = u == v ? 1.0 : 0.0;
@@ -161,7 +172,7 @@ void lm_step(LmState& state, std::span<const double> gram, const LmRule& rule) {
         }
         double r = 0.0;
         if (!unused(u, rule)) {
-            const double c = u < 6 ? 0.0 : state.accepted[u - 6];
+            const double c = u < 6 ? 0.0 : state.accepted[first + u - 6];
             r = -(g(column_of(u), k_residual) + regulariser(u, rule) * c) / std::sqrt(std::max(diagonal(u), 1e-30));
         }
         rhs.at<double>(int(u)) = r;
@@ -181,10 +192,15 @@ void lm_step(LmState& state, std::span<const double> gram, const LmRule& rule) {
     glm::dmat4 pose(R);
     pose[3] = glm::dvec4(glm::dvec3(state.accepted_pose[3]) + glm::dvec3(x(3), x(4), x(5)), 1.0);
     state.candidate_pose = pose;
+    // Targets outside the rows' window or frozen keep their accepted values.
     state.candidate_coefficients.assign(HEADON_FACE_MAX_TARGETS, 0.0);
     for (uint32_t t = 0; t < rule.identity_count + rule.expression_count; ++t) {
-        double value = state.accepted[t] + x(6 + t);
-        if (t >= rule.identity_count) value = std::clamp(value, 0.0, 1.0);
+        double value = state.accepted[t];
+        const uint32_t u = 6 + t - first;
+        if (t >= first && u < unknowns && !unused(u, rule)) {
+            value += x(u);
+            if (t >= rule.identity_count) value = std::clamp(value, 0.0, 1.0);
+        }
         state.candidate_coefficients[t] = value;
     }
 }

@@ -10,6 +10,7 @@
 
 #include "common/facefit_interface.h"
 #include "compute/face/face_model.h"
+#include "compute/facefit/fit_layout.h"
 
 namespace headon::facefit::reference {
 
@@ -36,13 +37,13 @@ std::vector<Constraint> closest_points(const glm::dmat4& pose, std::span<const g
                                        std::span<const Constraint> landmarks, std::span<const glm::dvec3> proxy_points,
                                        std::span<const glm::dvec3> proxy_normals, const ClosestPointRule& rule);
 
-// HEADON_FIT_ROWS_PER_CONSTRAINT rows of HEADON_FIT_COLUMNS values per constraint.
+// HEADON_FIT_ROWS_PER_CONSTRAINT rows of layout.columns() values per constraint.
 std::vector<double> jacobian_rows(const face::FaceModel& model, const glm::dmat4& pose,
                                   std::span<const glm::dvec3> positions, std::span<const uint32_t> constraint_vertices,
-                                  std::span<const Constraint> constraints);
+                                  std::span<const Constraint> constraints, const FitLayout& layout = {});
 
-// The HEADON_FIT_COLUMNS² Gram matrix of the rows (row-major).
-std::vector<double> normal_equations(std::span<const double> rows);
+// The columns² Gram matrix of rows of `columns` values (row-major).
+std::vector<double> normal_equations(std::span<const double> rows, uint32_t columns = HEADON_FIT_COLUMNS);
 
 // The solve pass's inputs and outputs (FaceFitState, the candidate's coefficients).
 struct LmState {
@@ -51,7 +52,7 @@ struct LmState {
     uint32_t accepted_steps = 0, rejected_steps = 0, failed_solves = 0, iterations = 0;
     std::vector<double> accepted;                // HEADON_FACE_MAX_TARGETS
     std::vector<double> candidate_coefficients;  // HEADON_FACE_MAX_TARGETS
-    std::vector<double> accepted_gram;           // HEADON_FIT_COLUMNS²
+    std::vector<double> accepted_gram;           // layout.columns()²
 };
 
 struct LmRule {
@@ -60,6 +61,8 @@ struct LmRule {
     bool first_iteration = false;
     bool last_iteration = false;
     double lambda_initial = 1e-3;
+    uint32_t frozen_targets = 0;  // targets below this keep their values (FitSolvePush::frozen_targets)
+    FitLayout layout;             // the rows' columns: the solve's unknowns
 };
 
 // One step of glsl/facefit/solve.comp: accept or reject the evaluated candidate (whose Gram matrix

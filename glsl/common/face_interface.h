@@ -14,12 +14,16 @@
 #define HEADON_FACE_GROUPS 20
 #define HEADON_FACE_MAX_TARGETS (HEADON_FACE_TARGETS_PER_GROUP * HEADON_FACE_GROUPS)
 #define HEADON_FACE_WORKGROUP 64
+// face/blendshapes_window evaluates this many groups from BlendshapePush::first_group on, over a
+// base mesh holding the targets before them (a tracker's fixed identity).
+#define HEADON_FACE_WINDOW_GROUPS 8
 
 HEADON_SHADER_NAMESPACE_BEGIN
 
 struct BlendshapePush {
     uint vertex_count;
-    uint pad0, pad1, pad2;
+    uint first_group;  // face/blendshapes_window only
+    uint pad0, pad1;
 };
 HEADON_CHECK_SIZE(BlendshapePush, 16);
 

@@ -23,6 +23,12 @@
 // Rows written per constraint (three: a point constraint is a 3-vector residual).
 #define HEADON_FIT_ROWS_PER_CONSTRAINT 3
 #define HEADON_FIT_WORKGROUP 64
+// The face tracker's narrower rows (compute/facetrack): the pose, the residual, then only
+// HEADON_TRACK_GROUPS groups of targets from JacobianPush::first_group on — the groups holding the
+// expressions, the identity being fixed — so its Gram matrix has 18² instead of 42² blocks.
+#define HEADON_TRACK_GROUPS HEADON_FACE_WINDOW_GROUPS
+#define HEADON_TRACK_ROW_VEC4S (2 + 2 * HEADON_TRACK_GROUPS)
+#define HEADON_TRACK_UNKNOWNS (6 + HEADON_FACE_TARGETS_PER_GROUP * HEADON_TRACK_GROUPS)
 // A Cholesky pivot at or below this fraction of the largest diagonal entry: no step.
 #define HEADON_FIT_PIVOT_FLOOR 1e-7
 
@@ -79,7 +85,8 @@ HEADON_CHECK_SIZE(ClosestPointPush, 32);
 struct JacobianPush {
     uint constraint_count;
     uint vertex_count;  // render vertices of the model (the delta planes' stride)
-    uint pad0, pad1;
+    uint first_group;   // the target group of the rows' first target columns (0: every target)
+    uint pad0;
 };
 HEADON_CHECK_SIZE(JacobianPush, 16);
 
@@ -98,9 +105,11 @@ struct FitSolvePush {
     uint first_iteration;     // accept the evaluation whatever its energy (a new stage starts)
     float lambda_initial;
     uint last_iteration;      // only accept or reject: the candidate becomes the accepted parameters
-    uint pad0;
+    uint frozen_targets;      // targets 0 … frozen_targets − 1 keep their values (a tracker's fixed identity)
+    uint first_target;        // the target of the rows' first target column (8 · JacobianPush::first_group)
+    uint pad0, pad1, pad2;
 };
-HEADON_CHECK_SIZE(FitSolvePush, 32);
+HEADON_CHECK_SIZE(FitSolvePush, 48);
 
 HEADON_SHADER_NAMESPACE_END
 

@@ -2,25 +2,5 @@
 // The Gram matrix from the chunks of facefit/normal_equations: entry (r, c) of the upper triangle
 // summed over the chunks, written to both halves of the full 168×168 matrix (row-major), one
 // entry of a 4×4 block per invocation. CPU reference: facefit::reference::normal_equations.
-#include "common/facefit_interface.h"
-#include "facefit/upper_blocks.glsl"
-
-layout(local_size_x = HEADON_FIT_WORKGROUP, local_size_y = 1, local_size_z = 1) in;
-
-layout(std430, binding = 0) readonly buffer Partials { float partials[]; };
-layout(std430, binding = 1) writeonly buffer Gram { float gram[]; };
-layout(push_constant) uniform PushBlock { NormalEquationsPush pc; };
-
-void main() {
-    const uint id = gl_GlobalInvocationID.x;
-    if (id >= HEADON_FIT_UPPER_BLOCKS * 16u) return;
-    const uint b = id / 16u, k = (id / 4u) % 4u, m = id % 4u;
-    const uvec2 block = upper_block(b);
-    const uint i = block.x, j = block.y;
-    const uint chunks = (pc.row_count + pc.rows_per_chunk - 1u) / pc.rows_per_chunk;
-    float sum = 0.0;
-    for (uint s = 0u; s < max(chunks, 1u); ++s) sum += partials[(s * HEADON_FIT_UPPER_BLOCKS + b) * 16u + id % 16u];
-    const uint r = 4u * i + k, c = 4u * j + m;
-    gram[r * HEADON_FIT_COLUMNS + c] = sum;
-    gram[c * HEADON_FIT_COLUMNS + r] = sum;
-}
+#define ROW_VEC4S HEADON_FIT_ROW_VEC4S
+#include "facefit/gram_sum_body.glsl"

@@ -1,0 +1,87 @@
+#pragma once
+// The per-frame face tracker of issue 11 item 1, RGB-D mode: analysis by synthesis with the face
+// model against the frame's depth (point-to-point and point-to-plane, projective matches) and the
+// frame's 68 landmarks lifted to 3-D by the depth (the sparse term), solved by data-parallel
+// Levenberg–Marquardt on the GPU (track_passes.h), one frame graph and one submission per frame.
+//
+// Unknowns per frame: the rigid head pose and the 53 expression weights (bounded to [0, 1]). The
+// identity is estimated over the first `identity_frames` tracked frames — free in the same solve,
+// under its statistical prior, each frame starting from the last one's estimate — and then fixed.
+// The previous frame's parameters are the start of the next; the first frame, and the frame after
+// a loss, start from the current identity's landmark vertices rigidly aligned to the lifted
+// landmarks (a loss: too few dense matches after the solve, or no landmarks to start from).
+//
+// Not yet here (issue 11): the photometric term with spherical-harmonics lighting and albedo, and
+// the RGB-only mode that needs it.
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "compute/face/blendshape_passes.h"
+#include "compute/facetrack/track_params.h"
+#include "compute/landmarks/face_landmarks.h"
+#include "engine/gpu/context.h"
+#include "engine/graph/transient_pool.h"
+#include "engine/util/camera.h"
+#include "engine/util/image.h"
+
+namespace headon::facetrack {
+
+struct TrackedFace {
+    bool tracked = false;    // false: lost (parameters are the last good ones, or none yet)
+    bool restarted = false;  // this frame started from the landmarks
+    glm::dmat4 model_to_camera{1.0};
+    std::vector<double> identity, expression;
+    uint32_t dense_count = 0, dense_kept = 0;  // of the last evaluation
+    size_t landmarks_lifted = 0;
+    double energy = 0;
+    double gpu_ms = 0, wall_ms = 0;
+    std::vector<std::pair<std::string, double>> pass_ms;  // GPU time per kind of pass
+    std::string lost_reason;                               // why the frame is lost
+};
+
+class FaceTracker {
+public:
+    // `model_gpu` must outlive the tracker. `depth` is the depth camera; landmarks are given in its
+    // pixels (registered colour and depth). Errors: invalid intrinsics or parameters, no stages.
+    static Result<std::unique_ptr<FaceTracker>> create(gpu::Context& context, const face::FaceModel& model,
+                                                       face::FaceModelGpu& model_gpu, const Intrinsics& depth,
+                                                       const FaceTrackParams& params = {});
+
+    // One frame: its depth (the camera's size, millimetres) and its landmarks when a detector found
+    // the face (nullopt: none). Errors: a frame of another size, a GPU failure.
+    Result<TrackedFace> track(const Image<uint16_t>& depth_mm, const std::optional<landmarks::LandmarkPoints>& points);
+
+    // Forget the track (the next frame starts from its landmarks); the identity is kept.
+    void reset() { m_tracking = false; }
+    int identity_frames_done() const { return m_identity_frames; }
+
+private:
+    FaceTracker(gpu::Context& context, const face::FaceModel& model, face::FaceModelGpu& model_gpu,
+                const Intrinsics& depth, const FaceTrackParams& params);
+    std::optional<glm::dmat4> rigid_start(const std::vector<glm::vec4>& lifted) const;
+
+    gpu::Context& m_context;
+    const face::FaceModel& m_model;
+    face::FaceModelGpu& m_model_gpu;
+    Intrinsics m_depth;
+    FaceTrackParams m_params;
+    graph::TransientPool m_pool;
+    std::vector<uint32_t> m_dense, m_landmark_vertices;  // landmark vertices: iBUG 17–67 (the jaw contour is not a fixed point)
+    bool m_tracking = false;
+    int m_identity_frames = 0;
+    glm::dmat4 m_pose{1.0};
+    std::vector<float> m_coefficients;  // HEADON_FACE_MAX_TARGETS: identity, then expressions
+};
+
+// The 68 landmarks lifted into the depth camera: per landmark 17–67 (jaw contour excluded), the
+// median depth of the valid pixels in a (2·radius+1)² window at its pixel, back-projected; w = 1
+// where lifted, 0 where not. Exposed for tests.
+std::vector<glm::vec4> lift_landmarks_by_depth(const landmarks::LandmarkPoints& points, const Image<uint16_t>& depth_mm,
+                                               const Intrinsics& depth, int radius = 2, double depth_scale = 0.001);
+
+}  // namespace headon::facetrack

@@ -1,0 +1,177 @@
+#include "compute/facetrack/track_conformance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "compute/common/gpu_run.h"
+#include "compute/face/blendshape_passes.h"
+#include "compute/face/blendshape_reference.h"
+#include "compute/face/face_conformance.h"
+#include "compute/facefit/facefit_conformance.h"
+#include "compute/facetrack/track_passes.h"
+#include "compute/facetrack/track_reference.h"
+
+namespace headon::facetrack {
+
+namespace {
+
+using conformance::Check;
+using graph::BufferHandle;
+
+// The GPU poses the vertex in float (|p| ≈ 0.8 m) and back-projects the pixel's depth in float:
+// ~1e-7 m per operation; 1 µm covers it.
+constexpr double k_correspondence_tol_m = 1e-6;
+
+}  // namespace
+
+std::vector<Check> check_facetrack_kernels(gpu::Context& context, graph::TransientPool& pool,
+                                           const face::FaceModel& model, uint32_t seed) {
+    const std::string suffix = ".seed" + std::to_string(seed);
+    std::vector<Check> checks;
+    auto failed = [&](const std::string& reason) {
+        checks.push_back({"facetrack.correspondences" + suffix, INFINITY, INFINITY, 0, false, "", reason});
+        return checks;
+    };
+    auto gpu_model = face::FaceModelGpu::create(context, model);
+    if (!gpu_model) return failed("model upload failed: " + gpu_model.error().reason);
+
+    // The frame: the model at the seed's coefficients, splatted vertex by vertex (nearest wins).
+    std::vector<double> truth = face::random_coefficients(model, seed);
+    for (uint32_t j = model.identity_count; j < model.target_count(); ++j) truth[j] *= 0.3;
+    const std::vector<glm::dvec3> true_positions = face::reference::evaluate(model, truth);
+    const std::vector<glm::dvec3> true_normals = face::reference::vertex_normals(model, true_positions);
+    const glm::dmat4 true_pose = glm::translate(glm::dmat4(1.0), glm::dvec3(0.01, -0.02, 0.8)) *
+                                 glm::rotate(glm::dmat4(1.0), glm::radians(10.0), glm::normalize(glm::dvec3(0.2, 1, 0.1)));
+    const Intrinsics camera{.fx = 285.15, .fy = 285.15, .cx = 160.0, .cy = 120.0, .width = 320, .height = 240};
+    std::vector<glm::vec4> surface(size_t(camera.width) * size_t(camera.height), glm::vec4(0.0f));
+    for (const char* region : {"face", "head_and_neck"})
+        for (uint32_t v : model.region_vertices(region)) {
+            const glm::dvec3 p(true_pose * glm::dvec4(true_positions[v], 1.0));
+            const glm::dvec3 n = glm::normalize(glm::dmat3(true_pose) * true_normals[v]);
+            if (glm::dot(n, p) >= 0) continue;  // a back face: the frame sees the front
+            const int x = int(std::floor(camera.fx * p.x / p.z + camera.cx));
+            const int y = int(std::floor(camera.fy * p.y / p.z + camera.cy));
+            if (x < 0 || y < 0 || x >= camera.width || y >= camera.height) continue;
+            glm::vec4& record = surface[size_t(y) * size_t(camera.width) + size_t(x)];
+            if (record.x == 0.0f || p.z < record.x) record = glm::vec4(float(p.z), glm::vec3(n));
+        }
+
+    // The start: the true identity (the tracker's is fixed), no expression, 2° and 5 mm off.
+    std::vector<float> identity;
+    for (uint32_t t = 0; t < model.identity_count; ++t) identity.push_back(float(truth[t]));
+    const std::vector<float> coefficients = face::pack_coefficients(model, identity, {});
+    const glm::dmat4 start = glm::translate(true_pose, glm::dvec3(0.005, -0.003, 0.002)) *
+                             glm::rotate(glm::dmat4(1.0), glm::radians(2.0), glm::dvec3(1, 0, 0));
+    FaceTrackParams params;
+    std::vector<uint32_t> vertices = track_dense_vertices(model, params);
+    const uint32_t dense_count = uint32_t(vertices.size());
+    std::vector<shader::FitConstraint> landmarks;
+    for (size_t l = 17; l < model.landmarks.multi_pie_68.size(); ++l) {
+        const uint32_t v = model.landmarks.multi_pie_68[l];
+        vertices.push_back(v);
+        landmarks.push_back({glm::vec4(glm::vec3(true_pose * glm::dvec4(true_positions[v], 1.0)), 1.0f), glm::vec4(0.0f)});
+    }
+    const TrackStage stage{.max_distance_m = 0.01f, .max_normal_angle_deg = 45, .robust_scale_m = 0.003f};
+    depth::PyramidLevel level;
+    level.intrinsics = camera;
+    const shader::TrackCorrespondencePush push =
+        correspondence_push(level, dense_count, uint32_t(landmarks.size()), stage, params);
+
+    // The windowed blendshapes: base (targets before the window) + window, at the truth's coefficients.
+    const facefit::FitLayout layout = facefit::tracker_fit_layout(model);
+    std::vector<float> truth_f(truth.begin(), truth.end());
+    const std::vector<float> all_coefficients = face::pack_coefficients(
+        model, std::vector<float>(truth_f.begin(), truth_f.begin() + model.identity_count),
+        std::vector<float>(truth_f.begin() + model.identity_count, truth_f.end()));
+    std::vector<float> base_coefficients = all_coefficients;
+    std::fill(base_coefficients.begin() + layout.first_target(), base_coefficients.end(), 0.0f);
+    std::vector<glm::vec4> window_positions;
+
+    std::vector<glm::vec4> positions, normals;
+    std::vector<shader::FitConstraint> constraints;
+    {
+        graph::FrameGraph g(&context, &pool);
+        const face::FaceModelBuffers model_buffers = gpu_model->import(g);
+        shader::FaceFitState state{};
+        state.candidate_pose = state.accepted_pose = glm::mat4(start);
+        const BufferHandle state_buffer = g.upload_new_buffer("facetrack.state", &state, sizeof(state));
+        const BufferHandle coefficient_buffer = gpu_run::upload(g, "facetrack.coefficients", coefficients);
+        const face::FaceMesh mesh = face::add_face_evaluation(g, model_buffers, coefficient_buffer);
+        const BufferHandle c = add_track_correspondences(
+            g, state_buffer, mesh, gpu_run::upload(g, "facetrack.vertices", vertices),
+            gpu_run::upload(g, "facetrack.surface", surface), gpu_run::upload(g, "facetrack.landmarks", landmarks), push, "");
+        gpu_run::read_into(g, "readback.facetrack.positions", mesh.positions, positions);
+        gpu_run::read_into(g, "readback.facetrack.normals", mesh.normals, normals);
+        gpu_run::read_into(g, "readback.facetrack.constraints", c, constraints);
+        const BufferHandle base = face::add_blendshapes(g, model_buffers, gpu_run::upload(g, "face.base", base_coefficients));
+        const BufferHandle window = face::add_blendshapes_window(
+            g, model_buffers, base, gpu_run::upload(g, "face.window_coefficients", all_coefficients), layout.first_group);
+        gpu_run::read_into(g, "readback.face.window", window, window_positions);
+        if (auto ok = g.compile(); !ok) return failed("graph: " + ok.error().reason);
+        if (auto ok = g.execute(); !ok) return failed("GPU run failed: " + ok.error().reason);
+    }
+    if (constraints.size() != vertices.size() || positions.size() != model.vertex_count())
+        return failed("readback size mismatch");
+
+    std::vector<glm::dvec3> gpu_positions, gpu_normals;
+    for (const glm::vec4& p : positions) gpu_positions.emplace_back(p);
+    for (const glm::vec4& n : normals) gpu_normals.emplace_back(n);
+    std::vector<glm::dvec4> surface_d(surface.begin(), surface.end());
+    std::vector<facefit::reference::Constraint> landmark_d;
+    for (const auto& l : landmarks) landmark_d.push_back({glm::dvec3(l.target), double(l.target.w), glm::dvec3(0.0), 0.0});
+    const glm::dmat4 pose_f{glm::mat4(start)};
+    const auto cpu = reference::projective_correspondences(
+        pose_f, gpu_positions, gpu_normals, vertices, dense_count, landmark_d, surface_d, camera,
+        {.max_distance_m = push.max_distance_m, .min_normal_cos = push.min_normal_cos, .min_facing_cos = push.min_facing_cos,
+         .point_weight = push.point_weight, .plane_weight = push.plane_weight, .robust_scale_m = push.robust_scale_m});
+
+    conformance::ErrorStats error;
+    size_t kept = 0, borders = 0;
+    for (uint32_t i = 0; i < vertices.size(); ++i) {
+        const shader::FitConstraint& g = constraints[i];
+        const facefit::reference::Constraint& c = cpu[i];
+        const glm::dvec3 p(pose_f * glm::dvec4(gpu_positions[vertices[i]], 1.0));
+        if (i >= dense_count) {  // landmarks: copied
+            error.add(glm::length(glm::dvec3(g.target) - c.target) + std::abs(double(g.target.w) - c.point_weight));
+            continue;
+        }
+        const bool g_kept = g.target.w > 0, c_kept = c.point_weight > 0;
+        if (g_kept != c_kept) {
+            const double u = camera.fx * p.x / p.z + camera.cx, w = camera.fy * p.y / p.z + camera.cy;
+            const double border = std::min(std::abs(u - std::round(u)), std::abs(w - std::round(w)));
+            if (border < 1e-3) {
+                ++borders;
+                continue;
+            }
+            error.add(INFINITY);
+            continue;
+        }
+        if (!g_kept) continue;
+        ++kept;
+        error.add(glm::length(glm::dvec3(g.target) - p) - glm::length(c.target - p));
+    }
+    checks.push_back(error.check("facetrack.correspondences" + suffix, k_correspondence_tol_m, "m",
+                                 std::to_string(kept) + " of " + std::to_string(dense_count) + " kept, " +
+                                     std::to_string(borders) + " on a pixel border"));
+    if (kept < dense_count / 4) {
+        checks.back().passed = false;
+        checks.back().detail += ": too few matches for the check to mean anything";
+    }
+    conformance::ErrorStats window_error;
+    for (size_t v = 0; v < true_positions.size() && v < window_positions.size(); ++v)
+        window_error.add(glm::length(glm::dvec3(window_positions[v]) - true_positions[v]));
+    if (window_positions.size() != true_positions.size()) window_error.add(INFINITY);
+    // Float sums of ~160 products of magnitude ≤ 1 cm, as face.blendshapes: 1 µm.
+    checks.push_back(window_error.check("face.blendshapes_window" + suffix, 1e-6, "m",
+                                        std::to_string(true_positions.size()) + " vertices, window from target " +
+                                            std::to_string(layout.first_target())));
+    // The tracker's narrow Jacobian, normal equations and solve.
+    const std::vector<Check> fit = facefit::check_facefit_kernels(context, pool, model, seed, facefit::tracker_fit_layout(model));
+    checks.insert(checks.end(), fit.begin(), fit.end());
+    return checks;
+}
+
+}  // namespace headon::facetrack

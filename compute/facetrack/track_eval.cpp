@@ -1,0 +1,127 @@
+#include "compute/facetrack/track_eval.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "compute/landmarks/landmark_eval.h"
+#include "engine/util/quoted.h"
+#include "engine/util/statistics.h"
+
+namespace headon::facetrack {
+
+namespace {
+
+double rotation_angle_deg(const glm::dmat3& a, const glm::dmat3& b) {
+    const glm::dmat3 d = a * glm::transpose(b);
+    const double c = std::clamp((d[0][0] + d[1][1] + d[2][2] - 1.0) / 2.0, -1.0, 1.0);
+    return std::acos(c) * 180.0 / M_PI;
+}
+
+}  // namespace
+
+Result<std::vector<FaceTruth>> read_face_truth(const io::Sequence& sequence, size_t expression_count) {
+    if (sequence.groundtruth.size() != sequence.frames.size() || sequence.frames.empty())
+        return make_error("sequence " + quoted(sequence.dir) + " has no ground truth (groundtruth/groundtruth.json)");
+    std::vector<FaceTruth> out;
+    for (size_t f = 0; f < sequence.frames.size(); ++f) {
+        const io::FrameGroundTruth& gt = sequence.groundtruth[f];
+        const std::string where = "sequence " + quoted(sequence.dir) + ": frame " + std::to_string(f);
+        FaceTruth t;
+        if (!gt.head_pose || !gt.head_pose->head_to_camera) return make_error(where + ": no 'head_pose.head_to_camera'");
+        if (gt.head_pose->camera != "depth") return make_error(where + ": 'head_pose' is not in the depth camera");
+        t.head_to_camera = *gt.head_pose->head_to_camera;
+        const auto e = gt.extra.find("expression");
+        if (e == gt.extra.end() || !e->is_array() || e->size() != expression_count)
+            return make_error(where + ": no 'expression' of " + std::to_string(expression_count) + " weights");
+        for (const auto& w : *e) {
+            if (!w.is_number()) return make_error(where + ": 'expression' holds " + w.dump());
+            t.expression.push_back(w.get<double>());
+        }
+        const auto l = gt.extra.find("landmarks_2d");
+        if (l == gt.extra.end()) return make_error(where + ": no 'landmarks_2d'");
+        auto points = landmarks::landmarks_from_json(*l, where + ", 'landmarks_2d'");
+        if (!points) return points.error();
+        t.landmarks_2d = *points;
+        // Without the visibility flags every landmark counts.
+        const auto v = gt.extra.find("landmarks_visible");
+        const bool flags = v != gt.extra.end() && v->is_array() && v->size() == t.landmark_visible.size();
+        for (size_t k = 0; k < t.landmark_visible.size(); ++k)
+            t.landmark_visible[k] = !flags || !(*v)[k].is_boolean() || (*v)[k].get<bool>();
+        out.push_back(std::move(t));
+    }
+    return out;
+}
+
+landmarks::LandmarkPoints project_model_landmarks(const face::FaceModel& model, const TrackedFace& face,
+                                                  const Intrinsics& camera) {
+    landmarks::LandmarkPoints out{};
+    for (size_t l = 0; l < out.size() && l < model.landmarks.multi_pie_68.size(); ++l) {
+        const uint32_t v = model.landmarks.multi_pie_68[l];
+        glm::dvec3 p(model.neutral[v]);
+        for (size_t t = 0; t < face.identity.size(); ++t)
+            if (face.identity[t] != 0) p += face.identity[t] * model.delta(uint32_t(t), v);
+        for (size_t t = 0; t < face.expression.size(); ++t)
+            if (face.expression[t] != 0) p += face.expression[t] * model.delta(model.identity_count + uint32_t(t), v);
+        const glm::dvec3 c(face.model_to_camera * glm::dvec4(p, 1.0));
+        out[l] = {camera.fx * c.x / c.z + camera.cx, camera.fy * c.y / c.z + camera.cy};
+    }
+    return out;
+}
+
+FaceTrackEvaluation evaluate_face_tracking(const face::FaceModel& model, const Intrinsics& camera,
+                                           const std::vector<FaceTruth>& truth, const std::vector<TrackedFace>& tracked) {
+    FaceTrackEvaluation e;
+    std::vector<double> rotations, translations;
+    double expression_sum = 0, landmark_sum = 0, active_sum = 0, inactive_sum = 0;
+    size_t landmark_count = 0, active_count = 0, inactive_count = 0, tracked_count = 0;
+    for (size_t f = 0; f < truth.size() && f < tracked.size(); ++f) {
+        FaceFrameError fe;
+        const TrackedFace& face = tracked[f];
+        const FaceTruth& t = truth[f];
+        fe.tracked = face.tracked;
+        if (!face.tracked) {
+            ++e.lost_frames;
+            e.frames.push_back(fe);
+            continue;
+        }
+        ++tracked_count;
+        fe.rotation_deg = rotation_angle_deg(glm::dmat3(face.model_to_camera), glm::dmat3(t.head_to_camera));
+        fe.translation_mm = 1000.0 * glm::length(glm::dvec3(face.model_to_camera[3] - t.head_to_camera[3]));
+        double sum = 0;
+        for (size_t k = 0; k < t.expression.size(); ++k) {
+            const double d = std::abs((k < face.expression.size() ? face.expression[k] : 0.0) - t.expression[k]);
+            sum += d;
+            if (t.expression[k] > 0.05) active_sum += d, ++active_count;
+            else inactive_sum += d, ++inactive_count;
+        }
+        fe.expression_mae = t.expression.empty() ? 0.0 : sum / double(t.expression.size());
+        const landmarks::LandmarkPoints projected = project_model_landmarks(model, face, camera);
+        double lsum = 0;
+        size_t lcount = 0;
+        for (size_t l = 0; l < projected.size(); ++l) {
+            if (!t.landmark_visible[l]) continue;
+            lsum += glm::length(projected[l] - t.landmarks_2d[l]);
+            ++lcount;
+        }
+        fe.landmark_px = lcount ? lsum / double(lcount) : 0.0;
+        landmark_sum += lsum;
+        landmark_count += lcount;
+        expression_sum += fe.expression_mae;
+        rotations.push_back(fe.rotation_deg);
+        translations.push_back(fe.translation_mm);
+        e.head_rot_max_deg = std::max(e.head_rot_max_deg, fe.rotation_deg);
+        e.head_trans_max_mm = std::max(e.head_trans_max_mm, fe.translation_mm);
+        e.frames.push_back(fe);
+    }
+    if (tracked_count) {
+        e.head_rot_median_deg = median(rotations);
+        e.head_trans_median_mm = median(translations);
+        e.expr_mae = expression_sum / double(tracked_count);
+    }
+    e.landmark_px_mean = landmark_count ? landmark_sum / double(landmark_count) : 0.0;
+    e.expr_mae_active = active_count ? active_sum / double(active_count) : 0.0;
+    e.expr_mae_inactive = inactive_count ? inactive_sum / double(inactive_count) : 0.0;
+    return e;
+}
+
+}  // namespace headon::facetrack

@@ -1,0 +1,55 @@
+#pragma once
+// The face tracker against the synthetic studio's ground truth (issue 11 item 5): per frame the
+// head pose (head_pose.head_to_camera: the face model's frame, so the tracked model_to_camera is
+// compared directly, no alignment), the 53 expression weights, and the tracked model's 68 landmark
+// vertices projected into the image against the truth's landmarks_2d (where landmarks_visible).
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "compute/face/face_model.h"
+#include "compute/facetrack/face_tracker.h"
+#include "engine/io/sequence.h"
+#include "engine/util/camera.h"
+
+namespace headon::facetrack {
+
+struct FaceTruth {
+    glm::dmat4 head_to_camera{1.0};
+    std::vector<double> expression;
+    landmarks::LandmarkPoints landmarks_2d{};
+    std::array<bool, 68> landmark_visible{};
+};
+
+// Errors name the sequence and the frame: no ground truth, a frame without head_pose.head_to_camera
+// (in the depth camera), an expression of another length than `expression_count`, malformed landmarks.
+Result<std::vector<FaceTruth>> read_face_truth(const io::Sequence& sequence, size_t expression_count);
+
+struct FaceFrameError {
+    bool tracked = false;
+    double rotation_deg = 0, translation_mm = 0, expression_mae = 0, landmark_px = 0;
+};
+
+struct FaceTrackEvaluation {
+    std::vector<FaceFrameError> frames;
+    size_t lost_frames = 0;
+    // Over the tracked frames:
+    double head_rot_median_deg = 0, head_trans_median_mm = 0;
+    double expr_mae = 0;           // mean over frames of the mean |Δ| over the weights
+    double landmark_px_mean = 0;   // mean over frames and visible landmarks
+    double head_rot_max_deg = 0, head_trans_max_mm = 0;
+    // The expression error split by whether the truth's weight is active (> 0.05): the mean hides
+    // missed expressions behind the many weights that are 0 in most frames.
+    double expr_mae_active = 0, expr_mae_inactive = 0;
+};
+
+FaceTrackEvaluation evaluate_face_tracking(const face::FaceModel& model, const Intrinsics& camera,
+                                           const std::vector<FaceTruth>& truth, const std::vector<TrackedFace>& tracked);
+
+// The tracked model's 68 landmark vertices, posed, projected into `camera` (pixel centres at +0.5).
+landmarks::LandmarkPoints project_model_landmarks(const face::FaceModel& model, const TrackedFace& face,
+                                                  const Intrinsics& camera);
+
+}  // namespace headon::facetrack

@@ -1,0 +1,68 @@
+#pragma once
+// Parameters of the per-frame face tracker (face_tracker.h). Energies are in the face fit's units
+// (compute/facefit/facefit_params.h): (residual / 1 mm)², the dense term normalised to weigh 1000
+// per mm² of RMS residual whatever the number of constraints.
+#include <vector>
+
+#include "compute/depth/depth_params.h"
+
+namespace headon::facetrack {
+
+// One Levenberg–Marquardt run with fixed correspondence rules on one depth pyramid level.
+struct TrackStage {
+    int level = 0;                    // depth pyramid level searched (0 = full resolution)
+    int iterations = 4;
+    float max_distance_m = 0.01f;     // projective matches farther away are pruned
+    float max_normal_angle_deg = 45;  // model and frame normals further apart are pruned
+    float point_weight = 1.0f;        // per dense constraint, per mm² (point-to-point)
+    float plane_weight = 1.0f;        // per dense constraint, per mm² (point-to-plane)
+    float landmark_weight = 0.0f;     // per lifted landmark, per mm²
+    float robust_scale_m = 0.003f;    // Cauchy scale of the dense matches
+    float prior_scale = 1.0f;         // the regulariser's weights × this during the stage
+};
+
+struct FaceTrackParams {
+    // A frame: coarse (half resolution, far-reaching matches, the lifted landmarks steering) then
+    // fine. The previous frame's parameters are the start: at 30 fps a head moves a few millimetres
+    // and degrees between frames, inside the coarse stage's reach.
+    std::vector<TrackStage> stages = {
+        {.level = 1, .iterations = 4, .max_distance_m = 0.02f, .max_normal_angle_deg = 60, .landmark_weight = 0.5f},
+        {.level = 0, .iterations = 4, .max_distance_m = 0.008f, .max_normal_angle_deg = 45},
+    };
+    // The first frame (and a restart after a loss) starts from the mean face rigidly aligned to the
+    // lifted landmarks, centimetres away: the face fit's schedule, the identity held near the mean
+    // while the pose settles (prior × 100), then relaxed.
+    std::vector<TrackStage> start_stages = {
+        {.level = 1, .iterations = 8, .max_distance_m = 0.03f, .max_normal_angle_deg = 60, .landmark_weight = 0.5f,
+         .prior_scale = 100.0f},
+        {.level = 0, .iterations = 6, .max_distance_m = 0.015f, .max_normal_angle_deg = 50, .landmark_weight = 0.2f,
+         .prior_scale = 10.0f},
+        {.level = 0, .iterations = 6, .max_distance_m = 0.008f, .max_normal_angle_deg = 45},
+    };
+    // The identity is estimated over the first frames (free in the solve, under its statistical
+    // prior, each frame starting from the last one's estimate), then fixed.
+    int identity_frames = 10;
+    float identity_weight = 1.0f;    // E_reg = identity_weight Σα² + expression_weight Σδ²
+    // While the identity is estimated the expressions are held near neutral, as the face fit holds
+    // them (compute/facefit/facefit_params.h): free together, the 53 blendshapes absorb the identity's
+    // error and keep it once the identity is fixed (actor 1: cheekSquint_R at 0.9 for a truth of 0.08).
+    float identity_expression_weight = 500.0f;
+    // Weak against the dense term (1000 per mm² of RMS residual): a weight of 0.1 costs 1. At 2 the
+    // weights the face does not use crept up frame after frame (mean |error| of the inactive ones
+    // 0.17 after 10 frames of actor 1); 20 halved the expression error (0.196 → 0.104), 100 (with the
+    // identity phase below) halved it again over 30 frames (0.131 → 0.060, dlib landmarks).
+    float expression_weight = 100.0f;
+    float lambda_initial = 1e-3f;
+    float min_facing_cos = 0.1f;     // model vertices turned further from the camera are not matched
+    int dense_stride = 3;            // every dense_stride-th vertex of the face model's fitting set
+    float forehead_limit_m = 0.015f; // … up to this far above the brows (hair covers the rest)
+    // Lost: fewer than this fraction of the dense constraints found the frame after the last
+    // iteration (the face left the frame, was covered, or the solve ran away); the next frame
+    // restarts from the landmarks.
+    float min_kept_fraction = 0.25f;
+    // The bilateral filter's smoothing keeps more matches under the normal-angle rule (1401 against
+    // 1159 of 2406 on actor 1): the sensor's quantised depth makes central-difference normals noisy.
+    depth::DepthParams depth{.levels = 2};
+};
+
+}  // namespace headon::facetrack

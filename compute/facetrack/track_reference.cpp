@@ -1,0 +1,41 @@
+#include "compute/facetrack/track_reference.h"
+
+#include <cmath>
+
+namespace headon::facetrack::reference {
+
+std::vector<facefit::reference::Constraint> projective_correspondences(
+    const glm::dmat4& pose, std::span<const glm::dvec3> positions, std::span<const glm::dvec3> normals,
+    std::span<const uint32_t> constraint_vertices, uint32_t dense_count,
+    std::span<const facefit::reference::Constraint> landmarks, std::span<const glm::dvec4> surface,
+    const Intrinsics& camera, const ProjectiveRule& rule) {
+    std::vector<facefit::reference::Constraint> out;
+    for (uint32_t i = 0; i < dense_count; ++i) {
+        const uint32_t v = constraint_vertices[i];
+        const glm::dvec3 p(pose * glm::dvec4(positions[v], 1.0));
+        const glm::dvec3 n = glm::normalize(glm::dmat3(pose) * normals[v]);
+        facefit::reference::Constraint c{p, 0.0, n, 0.0};
+        const double u = camera.fx * p.x / p.z + camera.cx, w = camera.fy * p.y / p.z + camera.cy;
+        const int x = int(std::floor(u)), y = int(std::floor(w));
+        const bool facing = p.z > 0 && -glm::dot(n, glm::normalize(p)) >= rule.min_facing_cos;
+        if (facing && x >= 0 && y >= 0 && x < camera.width && y < camera.height) {
+            const glm::dvec4 record = surface[size_t(y) * size_t(camera.width) + size_t(x)];
+            if (record.x > 0) {
+                const double z = record.x;
+                const glm::dvec3 q(((x + 0.5 - camera.cx) / camera.fx) * z, ((y + 0.5 - camera.cy) / camera.fy) * z, z);
+                const glm::dvec3 nq(record.y, record.z, record.w);
+                const double d2 = glm::dot(q - p, q - p);
+                if (d2 <= rule.max_distance_m * rule.max_distance_m && glm::dot(nq, n) >= rule.min_normal_cos) {
+                    const double s = rule.robust_scale_m;
+                    const double robust = s > 0 ? 1.0 / (1.0 + d2 / (s * s)) : 1.0;
+                    c = {q, rule.point_weight * robust, nq, rule.plane_weight * robust};
+                }
+            }
+        }
+        out.push_back(c);
+    }
+    out.insert(out.end(), landmarks.begin(), landmarks.end());
+    return out;
+}
+
+}  // namespace headon::facetrack::reference
