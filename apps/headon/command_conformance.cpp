@@ -28,6 +28,7 @@
 #include "compute/mesh/mesh_conformance.h"
 #include "compute/tsdf/tsdf_conformance.h"
 #include "compute/vbr/field_extension_conformance.h"
+#include "compute/gaze/gaze_conformance.h"
 #include "engine/io/atomic_file.h"
 
 namespace headon::cli {
@@ -85,6 +86,7 @@ int run_conformance(Args& args) {
     add(body::check_body_kernels(*gpu, pool));  // a synthetic rig: needs no data
     add(vbr::check_field_extension(*gpu, pool));  // synthetic fields: needs no data
     add(vbr::check_vbr_kernels(*gpu, pool));      // the same synthetic rig as body's
+    add(gaze::check_gaze_kernels(*gpu, pool));    // procedural eye images: needs no data
 
     int failed = 0;
     std::printf("%-48s %12s %12s %12s %-10s %s\n", "check", "max_err", "rms_err", "tolerance", "unit", "result");

@@ -50,7 +50,9 @@ void print_eval_help() {
         "  SSIM, for video-based rendering and for the mesh baseline\n"
         "  --json FILE           l2_mean, psnr_db, ssim, baseline_l2_mean, baseline_psnr_db, baseline_ssim, l2_below_baseline,\n"
         "                        ms_per_frame, per frame\n"
-        "  --side-by-side PNG    ground truth | ours | baseline | error heat map, the worst and the median frame");
+        "  --side-by-side PNG    ground truth | ours | baseline | error heat map, the worst and the median frame\n"
+        "usage: headon eval gaze --sequence SEQDIR [--landmarks truth|dlib] [--head truth|none] [--rig RIGDIR] [--json FILE]\n"
+        "  gaze and blinks against a synthetic sequence's truth (headon eval gaze --help)");
 }
 
 int fail(const char* command, const std::string& reason) {
@@ -128,12 +130,13 @@ int run_render(Args& args) {
 
 int run_eval(Args& args) {
     const std::optional<std::string> what = args.positional();
+    if (what && *what == "gaze") return run_eval_gaze(args);  // command_eval_gaze.cpp
     if (args.flag("--help") || !what) {
         print_eval_help();
         return what ? 0 : 2;
     }
     if (*what != "render") {
-        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render)\n", headon::quoted(fs::path(*what)).c_str());
+        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render, gaze)\n", headon::quoted(fs::path(*what)).c_str());
         return 2;
     }
     auto rig_dir = args.value("--rig");

@@ -74,16 +74,22 @@ Result<void> gaze(const FrameWhere& where, const io::FrameGroundTruth& gt, const
     const auto yaw = g->find("yaw_deg"), pitch = g->find("pitch_deg");
     if (classes.empty() || yaw == g->end() || pitch == g->end()) return {};
     if (!yaw->is_number() || !pitch->is_number()) return where.error("'gaze.yaw_deg' or 'gaze.pitch_deg' is not a number");
-    double best = std::numeric_limits<double>::infinity();
-    for (const GazeDirection& c : classes) {
-        // Distance in the (yaw, pitch) plane: the classes are a grid in these angles (eyes.json).
-        const double d = std::hypot(yaw->get<double>() - c.yaw_deg, pitch->get<double>() - c.pitch_deg);
-        if (d < best) best = d, out.gaze_class = c.class_id;
-    }
+    out.gaze_class = nearest_gaze_class(classes, yaw->get<double>(), pitch->get<double>());
     return {};
 }
 
 }  // namespace
+
+int nearest_gaze_class(const std::vector<GazeDirection>& classes, double yaw_deg, double pitch_deg) {
+    double best = std::numeric_limits<double>::infinity();
+    int id = -1;
+    for (const GazeDirection& c : classes) {
+        // Distance in the (yaw, pitch) plane: the classes are a grid in these angles (eyes.json).
+        const double d = std::hypot(yaw_deg - c.yaw_deg, pitch_deg - c.pitch_deg);
+        if (d < best) best = d, id = c.class_id;
+    }
+    return id;
+}
 
 Result<std::vector<FrameParams>> params_from_groundtruth(const io::Sequence& seq, const io::Skeleton& skeleton,
                                                          const glm::dmat4& rest_head_to_camera,

@@ -28,6 +28,10 @@ struct GazeDirection {
     double yaw_deg = 0, pitch_deg = 0;
 };
 
+// The class nearest to (yaw, pitch) in the (yaw, pitch) plane (the classes are a grid in these
+// angles, eyes.json); −1 when there are none. Shared with the gaze tracker (compute/gaze).
+int nearest_gaze_class(const std::vector<GazeDirection>& classes, double yaw_deg, double pitch_deg);
+
 struct GroundTruthParamsOptions {
     std::vector<GazeDirection> gaze_classes;  // empty: free gaze gives −1
     body::PoseFitOptions pose_fit;
