@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "compute/gaze/eye_darkness.h"
 #include "compute/gaze/pupil_pass.h"
 #include "engine/util/pixel_packing.h"
 #include "engine/util/quoted.h"
@@ -54,11 +55,17 @@ Result<GazeEstimate> GazeEstimator::estimate(const Image<glm::u8vec3>& colour, c
     if (auto ok = graph.compile(); !ok) return ok.error();
     if (auto ok = graph.execute(); !ok) return ok.error();
     m_gpu_ms = graph.profile().stage_ms("gaze.");
-    return combine(pupils, points, head_to_camera, camera);
+    std::array<double, 2> darkness{};
+    for (int e = 0; e < kEyes; ++e) {
+        const EyeCorners corners = eye_corners(points, e);
+        darkness[e] = eye_darkness(colour, regions.eyes[e], glm::length(corners.outer - corners.inner));
+    }
+    return combine(pupils, darkness, points, head_to_camera, camera);
 }
 
-GazeEstimate GazeEstimator::combine(const shader::PupilResult (&pupils)[2], const landmarks::LandmarkPoints& points,
-                                    const std::optional<glm::dmat4>& head_to_camera, const Intrinsics& camera) {
+GazeEstimate GazeEstimator::combine(const shader::PupilResult (&pupils)[2], const std::array<double, 2>& darkness,
+                                    const landmarks::LandmarkPoints& points, const std::optional<glm::dmat4>& head_to_camera,
+                                    const Intrinsics& camera) {
     const glm::dmat3 head = head_to_camera ? glm::dmat3(*head_to_camera) : glm::dmat3(1.0);
     GazeEstimate out;
     std::array<double, 2> opening{};
@@ -70,7 +77,8 @@ GazeEstimate GazeEstimator::combine(const shader::PupilResult (&pupils)[2], cons
         out.score[e] = pupils[e].pupil.w > 0 ? double(pupils[e].pupil.z) : 0.0;
         out.eye[e] = eye_gaze(e, out.pupil_px[e], corners, rotation, m_params);
     }
-    const BlinkState blink = m_blinks.update(opening);
+    const BlinkState blink = m_blinks.update(opening, darkness);
+    out.darkness[0] = darkness[0], out.darkness[1] = darkness[1];
     out.closure[0] = blink.closure[0], out.closure[1] = blink.closure[1];
     out.closed = blink.closed;
     double weight_sum = 0;

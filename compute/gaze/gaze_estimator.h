@@ -23,6 +23,7 @@ struct GazeEstimate {
     double yaw_deg = 0, pitch_deg = 0;  // relative to the head (studio convention); 0 when !valid
     bool valid = false;                 // some eye had a pupil with weight > 0
     double closure[2] = {0, 0};         // the subject's [left, right], 0 open .. 1 closed
+    double darkness[2] = {0, 0};        // eye_darkness.h, NaN where not measured
     bool closed = false;
     glm::dvec2 pupil_px[2] = {};
     double score[2] = {0, 0};           // ring − disc luma; 0 when not found
@@ -49,9 +50,11 @@ public:
     // rotation turns the pupil offset into the head frame); nullopt: a frontal head.
     Result<GazeEstimate> estimate(const Image<glm::u8vec3>& colour, const landmarks::LandmarkPoints& points,
                                   const std::optional<glm::dmat4>& head_to_camera, const Intrinsics& camera);
-    // The CPU half on its own, given the pupil search's results (tests, other graphs).
-    GazeEstimate combine(const shader::PupilResult (&pupils)[2], const landmarks::LandmarkPoints& points,
-                         const std::optional<glm::dmat4>& head_to_camera, const Intrinsics& camera);
+    // The CPU half on its own, given the pupil search's results and each eye's darkness
+    // (eye_darkness.h; NaN: not measured) — tests, other graphs.
+    GazeEstimate combine(const shader::PupilResult (&pupils)[2], const std::array<double, 2>& darkness,
+                         const landmarks::LandmarkPoints& points, const std::optional<glm::dmat4>& head_to_camera,
+                         const Intrinsics& camera);
     void reset() { m_blinks.reset(); }
     double last_gpu_ms() const { return m_gpu_ms; }
 

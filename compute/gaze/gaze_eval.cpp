@@ -191,6 +191,8 @@ json gaze_evaluation_json(const GazeEvaluation& e, bool per_frame) {
             if (f.face)
                 r.update({{"yaw_deg", f.estimate.yaw_deg}, {"pitch_deg", f.estimate.pitch_deg}, {"valid", f.estimate.valid},
                           {"closure", {f.estimate.closure[0], f.estimate.closure[1]}}, {"closed", f.estimate.closed},
+                          {"darkness", {std::isfinite(f.estimate.darkness[0]) ? f.estimate.darkness[0] : -1.0,
+                                        std::isfinite(f.estimate.darkness[1]) ? f.estimate.darkness[1] : -1.0}},
                           {"pupils_2d", {{f.estimate.pupil_px[0].x, f.estimate.pupil_px[0].y}, {f.estimate.pupil_px[1].x, f.estimate.pupil_px[1].y}}},
                           {"score", {f.estimate.score[0], f.estimate.score[1]}}, {"gaze_class", f.estimate.gaze_class}});
             if (f.has_truth) r.update({{"truth_yaw_deg", f.truth.yaw_deg}, {"truth_pitch_deg", f.truth.pitch_deg},
