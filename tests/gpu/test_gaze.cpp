@@ -2,9 +2,11 @@
 // conformance` prints (gaze.pupil_score, gaze.pupil_select against gaze_reference.h) for two seeds,
 // and the estimator's whole frame — upload, both passes, readback — on an image with known pupils.
 #include <cmath>
+#include <cstdio>
 
 #include "compute/gaze/gaze_conformance.h"
 #include "compute/gaze/gaze_estimator.h"
+#include "compute/gaze/gaze_reference.h"
 #include "gpu_test_context.h"
 
 using namespace headon;
@@ -17,8 +19,11 @@ TEST_F(Gaze, PupilSearchConformsToTheCpuReference) {
     for (uint32_t seed : {1u, 2u}) {
         const auto checks = gaze::check_gaze_kernels(gpu_context(), pool, seed);
         ASSERT_EQ(checks.size(), 2u);
-        for (const auto& c : checks)
+        for (const auto& c : checks) {
             EXPECT_TRUE(c.passed) << c.name << ": max " << c.max_err << " rms " << c.rms_err << " tol " << c.tolerance << " " << c.detail;
+            std::printf("seed %u %s: max %.3g %s (tolerance %.3g) %s\n", seed, c.name.c_str(), c.max_err, c.unit.c_str(), c.tolerance,
+                        c.detail.c_str());
+        }
     }
 }
 
@@ -38,12 +43,15 @@ TEST_F(Gaze, EstimatorFindsDrawnPupilsAndTurnsThemIntoGaze) {
     // Both pupils where the model puts a gaze of yaw 10°, pitch 0 for a frontal head.
     glm::dvec2 pupils[2];
     for (int e = 0; e < 2; ++e) pupils[e] = gaze::pupil_for_gaze(e, {10, 0}, gaze::eye_corners(points, e), glm::dmat3(1.0), params);
+    // Skin 220, the opening between the lids 110 (sclera in the socket's shade), the iris discs 40.
+    const gaze::PupilRegions regions = gaze::make_pupil_regions(points, params);
     Image<glm::u8vec3> image(w, h);
     for (int j = 0; j < h; ++j)
         for (int i = 0; i < w; ++i) {
             const glm::dvec2 p(i + 0.5, j + 0.5);
+            const bool open = gaze::reference::inside_lids(regions.eyes[0], p) || gaze::reference::inside_lids(regions.eyes[1], p);
             const bool dark = glm::length(p - pupils[0]) < 6 || glm::length(p - pupils[1]) < 6;
-            image.pixels[size_t(j) * w + size_t(i)] = glm::u8vec3(dark ? 40 : 220);
+            image.pixels[size_t(j) * w + size_t(i)] = glm::u8vec3(!open ? 220 : dark ? 40 : 110);
         }
     auto estimator = gaze::GazeEstimator::create(gpu_context(), w, h, params);
     ASSERT_TRUE(estimator) << estimator.error().reason;
