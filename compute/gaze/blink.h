@@ -4,8 +4,8 @@
 //              person's open eye — the 90th percentile of the opening over the last `open_window`
 //              frames (a blink lasts ~8 frames at 30 fps, so it never reaches that percentile), or
 //              the prior until 10 frames are seen;
-//   darkness:  the lid polygon's mean luma over its surround's (eye_darkness.h): an open eye shows
-//              iris and shadowed sclera, a closed one the lid's skin, so closure = (d − d_open) /
+//   darkness:  the found iris disc's mean luma over the skin around the eye (eye_darkness.h): an
+//              open eye shows a dark iris there, a closed one the lid's skin, so closure = (d − d_open) /
 //              (1 − d_open) with d_open the window's 10th percentile. This is the cue that still works
 //              when a landmark fit keeps the lids apart over a closed eye (dlib's does: on the studio's
 //              blinks its lid distance barely drops, docs/accuracy.md).

@@ -58,7 +58,9 @@ Result<GazeEstimate> GazeEstimator::estimate(const Image<glm::u8vec3>& colour, c
     std::array<double, 2> darkness{};
     for (int e = 0; e < kEyes; ++e) {
         const EyeCorners corners = eye_corners(points, e);
-        darkness[e] = eye_darkness(colour, regions.eyes[e], glm::length(corners.outer - corners.inner));
+        const glm::dvec2 pupil = pupils[e].pupil.w > 0 ? glm::dvec2(pupils[e].pupil.x, pupils[e].pupil.y)
+                                                        : 0.5 * (corners.outer + corners.inner);
+        darkness[e] = eye_darkness(colour, regions.eyes[e], pupil, regions.eyes[e].disc.x, glm::length(corners.outer - corners.inner));
     }
     return combine(pupils, darkness, points, head_to_camera, camera);
 }

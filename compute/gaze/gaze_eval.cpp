@@ -84,6 +84,7 @@ Result<GazeEvaluation> evaluate_gaze(gpu::Context& context, const io::Sequence& 
         return make_error("sequence " + quoted(sequence.dir) + " has no ground truth: its landmarks must come from dlib (--landmarks dlib)");
     std::vector<Truth> truths;
     double total_ms = 0, gpu_ms = 0, landmark_ms = 0;
+    std::vector<double> frame_ms;
     int estimated = 0;
     for (size_t f = 0; f < sequence.frames.size(); ++f) {
         auto frame = io::read_frame(sequence, f, {.color = true, .depth = false});
@@ -109,7 +110,8 @@ Result<GazeEvaluation> evaluate_gaze(gpu::Context& context, const io::Sequence& 
             const auto start = std::chrono::steady_clock::now();
             auto estimate = (*estimator)->estimate(frame->color, *points, options.head_from_truth ? truth.head : std::nullopt, camera);
             if (!estimate) return make_error("frame " + std::to_string(f) + ": " + estimate.error().reason);
-            total_ms += ms_since(start), gpu_ms += (*estimator)->last_gpu_ms(), ++estimated;
+            frame_ms.push_back(ms_since(start));
+            total_ms += frame_ms.back(), gpu_ms += (*estimator)->last_gpu_ms(), ++estimated;
             record.estimate = *estimate;
         } else {
             ++out.no_face;
@@ -119,6 +121,7 @@ Result<GazeEvaluation> evaluate_gaze(gpu::Context& context, const io::Sequence& 
         truths.push_back(truth);
     }
     out.ms_per_frame = estimated ? total_ms / estimated : 0;
+    out.ms_per_frame_median = median(frame_ms);
     out.gpu_ms_per_frame = estimated ? gpu_ms / estimated : 0;
     out.landmark_ms_per_frame = tracker && !out.frames.empty() ? landmark_ms / double(out.frames.size()) : 0;
     if (!out.has_truth) return out;
@@ -172,6 +175,7 @@ json gaze_evaluation_json(const GazeEvaluation& e, bool per_frame) {
     json j = {{"frames", e.frames.size()},
               {"no_face_frames", e.no_face},
               {"ms_per_frame", e.ms_per_frame},
+              {"ms_per_frame_median", e.ms_per_frame_median},
               {"gpu_ms_per_frame", e.gpu_ms_per_frame},
               {"landmark_ms_per_frame", e.landmark_ms_per_frame}};
     if (e.has_truth) {

@@ -46,6 +46,7 @@ struct GazeEvaluation {
     BinaryScore blinks;
     double pupil_px_mean = 0;
     double ms_per_frame = 0, gpu_ms_per_frame = 0, landmark_ms_per_frame = 0;
+    double ms_per_frame_median = 0;  // the mean is at the mercy of a shared machine's stalls
     std::optional<double> class_accuracy;  // with classes and a truth that has them (eye calibration)
     bool has_truth = false;
 };

@@ -26,7 +26,7 @@ struct GazeParams {
     glm::dvec3 pupil_rest{0.060, -0.110, -0.238};  // x toward the temple (mirrored per eye), y down, z forward is −
     // Blinks.
     double open_ratio_prior = 0.35;  // lid distance / W of an open eye until the window has frames
-    double open_darkness_prior = 0.35;  // lid polygon luma / surround of an open eye, until the window has frames
+    double open_darkness_prior = 0.35;  // iris disc luma / skin around of an open eye, until the window has frames
     int open_window = 60;            // frames whose 90th percentile of lid distance is "open"
     double closed_threshold = 0.5;   // mean closure of the two eyes above this: closed
 };
