@@ -128,12 +128,13 @@ int run_render(Args& args) {
 
 int run_eval(Args& args) {
     const std::optional<std::string> what = args.positional();
+    if (what && *what == "torso") return run_eval_torso(args);
     if (args.flag("--help") || !what) {
         print_eval_help();
         return what ? 0 : 2;
     }
     if (*what != "render") {
-        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render)\n", headon::quoted(fs::path(*what)).c_str());
+        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render, torso)\n", headon::quoted(fs::path(*what)).c_str());
         return 2;
     }
     auto rig_dir = args.value("--rig");

@@ -77,6 +77,7 @@ int run_calibrate(Args& args);  // the rig bundle from the calibration recording
 int run_rig(Args& args);        // `rig inspect RIGDIR`: summary and pictures of a rig bundle
 int run_render(Args& args);     // the target re-rendered from its rig (issue 10)
 int run_eval(Args& args);       // `eval render`: self-reenactment against a synthetic actor's frames
+int run_eval_torso(Args& args); // `eval torso`: the source's torso tracker against the truth (issue 11, item 2)
 int run_params(Args& args);     // the studio's ground truth → render parameters (issue 10, item 3)
 void print_capture_devices();
 

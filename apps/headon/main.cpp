@@ -33,6 +33,7 @@ void print_usage() {
         "  rig inspect RIGDIR [--pictures DIR]   a rig bundle's summary and pictures\n"
         "  render --rig RIGDIR (--params FILE.jsonl | --groundtruth SEQDIR) --out OUT.mp4|DIR   the target re-rendered\n"
         "  eval render --rig RIGDIR --groundtruth SEQDIR   self-reenactment against a synthetic actor's frames\n"
+        "  eval torso --sequence SEQDIR [--neck truth|dlib]   the source's torso track against the truth\n"
         "  params --groundtruth SEQDIR --rig RIGDIR --out FILE.jsonl   the studio's truth as render parameters\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");

@@ -140,7 +140,7 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
         return make_error(quoted(input.sequence) + ": " + std::to_string(n) + " frames are too few for " +
                           std::to_string(k_count) + " gaze targets");
 
-    auto tracker = ProxyTracker::create(context, *camera, *proxy, params.tracker);
+    auto tracker = icp::ProxyTracker::create(context, *camera, *proxy, params.tracker);
     if (!tracker) return tracker.error();
 
     // The first frame: ICP from every k-th body pose, twice (keyframes lie up to ~10° apart), the
@@ -196,7 +196,7 @@ Result<EyeCalibration> calibrate_eyes(gpu::Context& context, landmarks::Landmark
     std::vector<Image<glm::vec3>> crops(n);
     std::vector<std::vector<float>> appearance(n);
     for (size_t i = 0; i < n; ++i) {
-        ProxyAlignment a = *refined;
+        icp::ProxyAlignment a = *refined;
         if (i > 0) {
             auto frame = load_frame(*sequence, i);
             if (!frame) return frame.error();

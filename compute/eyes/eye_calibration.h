@@ -20,7 +20,7 @@
 
 #include "compute/eyes/eye_crop.h"
 #include "compute/eyes/gaze_segmentation.h"
-#include "compute/eyes/proxy_tracker.h"
+#include "compute/icp/proxy_tracker.h"
 #include "compute/landmarks/landmark_detector.h"
 #include "engine/gpu/context.h"
 
@@ -36,7 +36,7 @@ struct GazeGrid {
 };
 
 struct EyeCalibrationParams {
-    ProxyTrackerParams tracker;
+    icp::ProxyTrackerParams tracker;
     GazeGrid grid;
     GazeSegmentationParams gaze;  // gaze.fixations is set from the grid
     int start_candidates = 10;    // body poses tried as the first frame's start
@@ -68,7 +68,7 @@ struct EyeClass {
 
 struct EyeCalibration {
     std::vector<glm::dmat4> camera_from_proxy;  // per frame
-    std::vector<ProxyAlignment> alignments;     // per frame
+    std::vector<icp::ProxyAlignment> alignments;     // per frame
     size_t start_candidate = 0;                 // index of the body pose the search kept
     EyeCropGeometry crop;
     GazeSegmentation gaze;

@@ -40,9 +40,9 @@ Result<PartPoses> refine_part_poses(gpu::Context& context, const io::RgbdSource&
     if (head.triangles.empty() || torso.triangles.empty())
         return make_error("refinement: the skinning leaves the " + std::string(head.triangles.empty() ? "head" : "torso") +
                           " without a triangle of its own");
-    auto head_tracker = eyes::ProxyTracker::create(context, source.intrinsics(), head, params.tracker);
+    auto head_tracker = icp::ProxyTracker::create(context, source.intrinsics(), head, params.tracker);
     if (!head_tracker) return head_tracker.error();
-    auto torso_tracker = eyes::ProxyTracker::create(context, source.intrinsics(), torso, params.tracker);
+    auto torso_tracker = icp::ProxyTracker::create(context, source.intrinsics(), torso, params.tracker);
     if (!torso_tracker) return torso_tracker.error();
     PartPoses out;
     out.head_triangles = head.triangles.size();

@@ -4,7 +4,7 @@
 // poses drive the frame retrieval of video-based rendering. The fusion tracked the whole proxy as
 // one rigid body; here the head part (skin weight of the head ≥ ½) and the torso part (torso
 // weight ≥ ½) are each aligned to the frame's depth by projective point-to-plane ICP
-// (eyes::ProxyTracker: raster, depth pyramid and ICP passes, no new kernel), starting from the
+// (icp::ProxyTracker: raster, depth pyramid and ICP passes, no new kernel), starting from the
 // fused pose. The neck, which has too little surface of its own to track, takes half of the head's
 // rotation relative to the torso about the neck joint — the chain's own split of a head turn.
 #include <array>
@@ -13,7 +13,7 @@
 
 #include <glm/ext/matrix_double4x4.hpp>
 
-#include "compute/eyes/proxy_tracker.h"
+#include "compute/icp/proxy_tracker.h"
 #include "engine/io/rig_types.h"
 #include "engine/io/rgbd_source.h"
 #include "engine/io/sequence.h"
@@ -21,7 +21,7 @@
 namespace headon::rig {
 
 struct PartRefinementParams {
-    eyes::ProxyTrackerParams tracker;
+    icp::ProxyTrackerParams tracker;
     float part_weight = 0.5f;  // a triangle belongs to a part when all its vertices weigh at least this
 };
 

@@ -1,4 +1,4 @@
-#include "compute/eyes/proxy_tracker.h"
+#include "compute/icp/proxy_tracker.h"
 
 #include <cmath>
 #include <cstring>
@@ -10,7 +10,7 @@
 #include "engine/graph/frame_graph.h"
 #include "engine/util/statistics.h"
 
-namespace headon::eyes {
+namespace headon::icp {
 
 
 ProxyTracker::ProxyTracker(gpu::Context& context, const Intrinsics& intrinsics, const ProxyTrackerParams& params)
@@ -20,12 +20,12 @@ Result<std::unique_ptr<ProxyTracker>> ProxyTracker::create(gpu::Context& context
                                                            const io::TriangleMesh& proxy, const ProxyTrackerParams& params) {
     if (auto ok = depth::validate(params.depth, intrinsics); !ok) return ok.error();
     if (params.depth.levels > int(params.icp.iterations.size()))
-        return make_error("eye tracking: levels must be between 1 and " + std::to_string(params.icp.iterations.size()));
-    auto mesh = raster::StaticMesh::create(context, proxy, "eyes.proxy");
+        return make_error("proxy tracking: levels must be between 1 and " + std::to_string(params.icp.iterations.size()));
+    auto mesh = raster::StaticMesh::create(context, proxy, "proxy.mesh");
     if (!mesh) return mesh.error();
     std::unique_ptr<ProxyTracker> t(new ProxyTracker(context, intrinsics, params));
     t->m_proxy = std::move(*mesh);
-    auto state = gpu::Buffer::create(context, {.size = sizeof(shader::IcpState), .name = "eyes.icp.state"});
+    auto state = gpu::Buffer::create(context, {.size = sizeof(shader::IcpState), .name = "proxy.icp.state"});
     if (!state) return state.error();
     t->m_state = std::move(*state);
     return t;
@@ -37,7 +37,7 @@ graph::BufferHandle draw_proxy_depth(graph::FrameGraph& graph, raster::StaticMes
                                      const glm::dmat4& camera_from_proxy) {
     raster::RasterTargets targets =
         raster::add_mesh_raster(graph, {k, 0.05f}, proxy.import(graph, glm::mat4(camera_from_proxy)));
-    return graph.copy_image_to_new_buffer("eyes.proxy.depth", targets.depth);
+    return graph.copy_image_to_new_buffer("proxy.mesh.depth", targets.depth);
 }
 
 }  // namespace
@@ -46,7 +46,7 @@ Result<Image<float>> ProxyTracker::draw_depth(const glm::dmat4& camera_from_prox
     Image<float> out(m_intrinsics.width, m_intrinsics.height);
     graph::FrameGraph graph(&m_context, &m_pool);
     graph::BufferHandle drawn = draw_proxy_depth(graph, *m_proxy, m_intrinsics, camera_from_proxy);
-    graph.add_readback("eyes.proxy.depth.readback", drawn, [&](const std::byte* data, size_t size) {
+    graph.add_readback("proxy.mesh.depth.readback", drawn, [&](const std::byte* data, size_t size) {
         std::memcpy(out.pixels.data(), data, std::min(size, out.pixels.size() * sizeof(float)));
     });
     if (auto ok = graph.compile(); !ok) return ok.error();
@@ -56,7 +56,7 @@ Result<Image<float>> ProxyTracker::draw_depth(const glm::dmat4& camera_from_prox
 
 Result<ProxyAlignment> ProxyTracker::align(const Image<uint16_t>& depth_mm, const glm::dmat4& start) {
     graph::FrameGraph graph(&m_context, &m_pool);
-    auto uploaded = depth::add_frame_upload(graph, m_intrinsics, depth_mm, nullptr, false, "eye tracking", "eyes");
+    auto uploaded = depth::add_frame_upload(graph, m_intrinsics, depth_mm, nullptr, false, "proxy tracking", "proxy");
     if (!uploaded) return uploaded.error();
     depth::DepthPyramid frame = depth::add_depth_preprocessing(graph, *uploaded, m_params.depth);
 
@@ -74,13 +74,13 @@ Result<ProxyAlignment> ProxyTracker::align(const Image<uint16_t>& depth_mm, cons
     }
     const shader::IcpState initial = icp::make_state(glm::mat4(1.0f));
     graph::BufferHandle state =
-        graph.add_upload("eyes.icp.state.init", graph.import_buffer("eyes.icp.state", m_state), &initial, sizeof(initial));
+        graph.add_upload("proxy.icp.state.init", graph.import_buffer("proxy.icp.state", m_state), &initial, sizeof(initial));
     state = icp::add_icp_alignment(graph, frame, target, state, m_params.icp);
     shader::IcpState result{};
-    graph.add_readback("eyes.icp.state.readback", state,
+    graph.add_readback("proxy.icp.state.readback", state,
                        [&](const std::byte* data, size_t) { std::memcpy(&result, data, sizeof(result)); });
     std::vector<float> drawn_depth;
-    graph.add_readback("eyes.proxy.depth.readback", drawn, [&](const std::byte* data, size_t size) {
+    graph.add_readback("proxy.mesh.depth.readback", drawn, [&](const std::byte* data, size_t size) {
         drawn_depth.resize(size / sizeof(float));
         std::memcpy(drawn_depth.data(), data, drawn_depth.size() * sizeof(float));
     });
@@ -91,6 +91,8 @@ Result<ProxyAlignment> ProxyTracker::align(const Image<uint16_t>& depth_mm, cons
     // ICP maps frame points onto the proxy drawn at `start`: Δ·camera_from_proxy = start.
     a.camera_from_proxy = glm::inverse(glm::dmat4(result.target_from_source)) * start;
     a.inliers = result.inliers;
+    a.steps = result.steps;
+    a.rejected_steps = result.rejected_steps;
     std::vector<double> differences;
     size_t within = 0;
     for (size_t i = 0; i < drawn_depth.size() && i < depth_mm.pixels.size(); ++i) {
@@ -108,4 +110,4 @@ Result<ProxyAlignment> ProxyTracker::align(const Image<uint16_t>& depth_mm, cons
     return a;
 }
 
-}  // namespace headon::eyes
+}  // namespace headon::icp

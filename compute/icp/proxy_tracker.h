@@ -1,7 +1,10 @@
 #pragma once
-// The head pose of an eye-calibration frame by projective point-to-plane ICP against the fused
-// proxy (paper §4.1: "for the eye calibration sequence, we also estimate the rigid pose for each
-// frame, by fitting the previously obtained model using a projective point-to-plane ICP").
+// The rigid pose of a proxy mesh in a depth frame by projective point-to-plane ICP: the head of an
+// eye-calibration frame against the fused proxy (paper §4.1: "for the eye calibration sequence, we
+// also estimate the rigid pose for each frame, by fitting the previously obtained model using a
+// projective point-to-plane ICP"), the rig's head and torso parts, and the source actor's torso
+// (paper §6.1.2, compute/body/torso_tracker.h). Shared here because all of them are "draw a mesh
+// at a start pose, align the frame's depth to it".
 // One frame graph per call: the proxy drawn by the raster pass (compute/raster) at the starting
 // pose, its depth turned into a pyramid (compute/depth), the frame's depth pyramid, and the
 // coarse-to-fine alignment of compute/icp; one readback of the ICP state and the drawn depth.
@@ -21,11 +24,11 @@
 #include "engine/util/camera.h"
 #include "engine/util/image.h"
 
-namespace headon::eyes {
+namespace headon::icp {
 
 struct ProxyTrackerParams {
     depth::DepthParams depth{.bilateral_radius = 0};  // as odometry: smoothing shifts the geometry
-    icp::IcpParams icp;
+    IcpParams icp;
     // A drawn proxy pixel "agrees" with the frame within this depth difference: ~4σ of the sensor's
     // depth noise at 0.8 m (1.2 mm), well under the few millimetres two people's shapes differ by
     // (at 1 cm another actor's proxy still agreed on up to 87 % of its pixels).
@@ -35,6 +38,7 @@ struct ProxyTrackerParams {
 struct ProxyAlignment {
     glm::dmat4 camera_from_proxy{1.0};  // after the alignment
     float inliers = 0;                  // ICP correspondences of the last step
+    uint32_t steps = 0, rejected_steps = 0;  // Gauss–Newton steps taken and skipped (singular, too few inliers)
     // The proxy drawn at the *starting* pose against the frame's depth: of the drawn pixels where
     // the frame has depth, the fraction within agreement_m, and the median |difference|.
     double agreement = 0, median_difference_mm = 0;
@@ -64,4 +68,4 @@ private:
     gpu::Buffer m_state;
 };
 
-}  // namespace headon::eyes
+}  // namespace headon::icp
