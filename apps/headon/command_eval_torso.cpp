@@ -25,8 +25,10 @@ void print_eval_torso_help() {
         "  --neck truth|dlib      the neck line from the truth's landmarks_2d (default) or from dlib's landmarks\n"
         "  --calibration-frames N frames averaged into the proxy (default 20)\n"
         "  --neck-gap R           the torso starts R nose-bridge-to-chin lengths below the chin (default 1)\n"
-        "  --shoulder-gap R       ... and R lengths below it beside the neck (default 0.4)\n"
+        "  --shoulder-gap R       ... and R lengths below it beside the neck (default 1: no shoulders)\n"
         "  --neck-half-width R    the neck's columns: R lengths either side of the chin (default 0.8)\n"
+        "  --frames N             only the first N frames (default 0: all)\n"
+        "  --keep-head            do not clear each frame above its neck line before the ICP (for comparison)\n"
         "  --model FILE           dlib's 68-point predictor (default $HEADON_LANDMARK_MODEL or libdlib-data's)\n"
         "  --json FILE            torso_rot_median_deg, torso_trans_median_mm, lost_frames, ms_per_frame, per frame\n"
         "  --overlay OUT.jpg|png  the proxy drawn at the last frame's pose over that frame");
@@ -51,12 +53,14 @@ int run_eval_torso(Args& args) {
     auto model = args.value("--model");
     body::TorsoEvalOptions options;
     options.params.proxy.calibration_frames = args.integer("--calibration-frames", 20, 1, 300);
+    options.max_frames = args.integer("--frames", 0, 0, 1000000);
     options.params.proxy.shoulder_gap = args.number("--shoulder-gap", options.params.proxy.shoulder_gap, NumberRange::closed(0.0, 3.0, "chin lengths"));
     options.params.proxy.neck_half_width = args.number("--neck-half-width", options.params.proxy.neck_half_width, NumberRange::closed(0.0, 3.0, "chin lengths"));
     options.params.proxy.neck_gap = args.number("--neck-gap", options.params.proxy.neck_gap, NumberRange::closed(0.0, 3.0, "chin lengths"));
     options.params.icp.depth.bilateral_radius = args.integer("--bilateral", options.params.icp.depth.bilateral_radius, 0, 5);
     options.params.icp.icp.max_normal_angle_deg =
         float(args.number("--max-normal-angle", options.params.icp.icp.max_normal_angle_deg, NumberRange::above(0.0, 90.0, "degrees")));
+    options.params.clear_frames_above_neck = !args.flag("--keep-head");
     auto gpu = open_gpu(args, "eval torso");
     if (!args.finish("eval torso")) return 2;
     if (!sequence) {

@@ -44,7 +44,8 @@ Result<TorsoEvaluation> evaluate_torso(gpu::Context& context, const std::filesys
     const Intrinsics depth_k = (*source)->intrinsics();
     Intrinsics color_k = depth_k;
     if (sequence->info.color && sequence->info.color->calibration) color_k = sequence->info.color->calibration->pinhole;
-    const auto& ids = (*source)->frame_ids();
+    std::vector<int> ids = (*source)->frame_ids();
+    if (options.max_frames > 0 && int(ids.size()) > options.max_frames) ids.resize(size_t(options.max_frames));
     const std::string where = quoted(sequence_dir);
     if (int(ids.size()) <= options.params.proxy.calibration_frames)
         return make_error(where + " has " + std::to_string(ids.size()) + " frames: the proxy takes " +

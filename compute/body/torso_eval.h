@@ -27,6 +27,7 @@ struct TorsoEvalOptions {
     TorsoParams params;
     std::filesystem::path landmark_model;  // dlib's predictor; empty: its default
     std::filesystem::path overlay;         // a JPEG of the proxy over the last tracked frame; empty: none
+    int max_frames = 0;                    // only the first max_frames frames; 0: all
 };
 
 struct TorsoFrameResult {

@@ -9,10 +9,9 @@
 // nose-bridge-to-chin length 27–8, which head yaw leaves unchanged); the torso starts `neck_gap`
 // such lengths below the chin, past the neck and the collar, which move with the head; beside the
 // neck (further than `neck_half_width` lengths from the chin's column) it starts higher, at
-// `shoulder_gap`, so the proxy keeps the shoulders. Without them the torso is a vertical
-// extrusion (the studio's body is one; a person's chest nearly is), along which projective ICP slides
-// freely: measured on the studio's performance, the slab below the collar alone drifted 8° in pitch
-// and 9 cm down while the truth only swayed 4° about the vertical.
+// `shoulder_gap`, so the proxy can keep the shoulders. Without them the torso is nearly a vertical
+// extrusion (the studio's body below the shoulders is one), along which projective ICP slides
+// almost freely: the main error left (docs/accuracy.md, "Torso tracking").
 #include <cstdint>
 #include <vector>
 
@@ -45,7 +44,12 @@ struct TorsoProxyParams {
     // (pixels valid in a few frames only are the silhouette's flicker and the sensor's dropouts).
     float min_valid_fraction = 0.5f;
     double neck_gap = 1.0;        // below the neck: this many NeckLine::scale_px below the chin
-    double shoulder_gap = 0.4;    // beside the neck: this many below the chin
+    // Beside the neck: this many below the chin. 1 (= neck_gap: no shoulders) by default because the
+    // studio's skinning blends the shoulders with the neck (head weight reaches the shoulder ring),
+    // so there they move with the head: with shoulders (0.4, half width 0.8) the median rotation
+    // error of seeds 1–5 was 4.5 / 11.3 / 2.4 / 3.1 / 5.9°, without 3.4 / 2.4 / 3.1 / 2.6 / 4.2°.
+    // A real person's shoulders are the torso's: try 0.4 there (Biwi: docs/accuracy.md).
+    double shoulder_gap = 1.0;
     double neck_half_width = 0.8; // the neck's columns: this many from the chin's column either side
     // Depth gate around the face's depth (just above the chin): keeps the body (the chest is in front of the chin, the
     // shoulders up to ~20 cm behind it) and drops the room (the studio's wall is ≥ 1.2 m behind).

@@ -46,7 +46,7 @@ Result<void> TorsoTracker::add_calibration_frame(const Image<uint16_t>& depth_mm
 
 Result<TorsoStep> TorsoTracker::track(const Image<uint16_t>& depth_mm, const NeckLine& neck) {
     if (building()) return make_error("torso tracking: the proxy is not built yet (calibration frames missing)");
-    auto aligned = m_tracker->align(clear_above_neck(depth_mm, neck, m_params.proxy), m_pose);
+    auto aligned = m_tracker->align(m_params.clear_frames_above_neck ? clear_above_neck(depth_mm, neck, m_params.proxy) : depth_mm, m_pose);
     if (!aligned) return aligned.error();
     TorsoStep step;
     step.inliers = aligned->inliers;

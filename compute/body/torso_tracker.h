@@ -24,8 +24,10 @@ struct TorsoParams {
     icp::ProxyTrackerParams icp;
     // A frame is lost when the ICP's last step kept fewer correspondences than this fraction of the
     // proxy drawn at the start pose (a torso that left the view, an occluder): its pose is then the
-    // previous one.
-    float min_inlier_fraction = 0.3f;
+    // previous one. Tracked frames of seeds 1–5 keep a median 0.37–0.45 (the frame's unsmoothed
+    // normals fail the 30° normal test on about half the pixels); a frame without the torso keeps ~0.
+    float min_inlier_fraction = 0.15f;
+    bool clear_frames_above_neck = true;  // off: the whole frame goes to the ICP (for comparison)
 };
 
 struct TorsoStep {
