@@ -46,6 +46,7 @@ TEST(TorsoProxy, NeckLineFromLandmarks) {
 TEST(TorsoProxy, KeepsTheBodyBelowTheNeckAsOneComponentWithoutWallHeadOrNeck) {
     body::TorsoProxyParams params;
     params.min_pixels = 500;
+    params.shoulder_gap = 0.4;  // with the shoulders beside the neck
     auto average = body::average_depth({scene()}, params);
     ASSERT_TRUE(average.ok());
     auto region = body::torso_region(*average, {neck()}, params);
@@ -129,6 +130,7 @@ TEST(TorsoProxy, MeshOfTheRegionFacesTheCamera) {
 
 TEST(TorsoProxy, FramesAreClearedAboveTheNeck) {
     body::TorsoProxyParams params;
+    params.shoulder_gap = 0.4;
     const Image<uint16_t> cleared = body::clear_above_neck(scene(), neck(), params);
     EXPECT_EQ(cleared.at(160, 130), 0);      // the neck
     EXPECT_EQ(cleared.at(160, 60), 0);       // the head
