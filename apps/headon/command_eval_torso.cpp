@@ -28,6 +28,9 @@ void print_eval_torso_help() {
         "  --shoulder-gap R       ... and R lengths below it beside the neck (default 1: no shoulders)\n"
         "  --neck-half-width R    the neck's columns: R lengths either side of the chin (default 0.8)\n"
         "  --frames N             only the first N frames (default 0: all)\n"
+        "  --photometric          add the hybrid ICP's colour term against the proxy textured with the averaged colour\n"
+        "                         (registered colour only)\n"
+        "  --photometric-weight W its weight λ (default 0.1)\n"
         "  --keep-head            do not clear each frame above its neck line before the ICP (for comparison)\n"
         "  --model FILE           dlib's 68-point predictor (default $HEADON_LANDMARK_MODEL or libdlib-data's)\n"
         "  --json FILE            torso_rot_median_deg, torso_trans_median_mm, lost_frames, ms_per_frame, per frame\n"
@@ -61,6 +64,12 @@ int run_eval_torso(Args& args) {
     options.params.icp.icp.max_normal_angle_deg =
         float(args.number("--max-normal-angle", options.params.icp.icp.max_normal_angle_deg, NumberRange::above(0.0, 90.0, "degrees")));
     options.params.clear_frames_above_neck = !args.flag("--keep-head");
+    if (args.flag("--photometric")) {
+        options.use_color = true;
+        options.params.icp.icp.method = icp::Method::hybrid;
+    }
+    options.params.icp.icp.photometric_weight =
+        float(args.number("--photometric-weight", options.params.icp.icp.photometric_weight, NumberRange::above(0.0, 100.0)));
     auto gpu = open_gpu(args, "eval torso");
     if (!args.finish("eval torso")) return 2;
     if (!sequence) {

@@ -51,6 +51,10 @@ Result<TorsoEvaluation> evaluate_torso(gpu::Context& context, const std::filesys
         return make_error(where + " has " + std::to_string(ids.size()) + " frames: the proxy takes " +
                           std::to_string(options.params.proxy.calibration_frames) + " and at least one more is needed to track");
 
+    // The colour can serve the photometric term only where it is the depth camera's.
+    const bool registered = options.use_color && sequence->info.color && color_k.fx == depth_k.fx &&
+                            color_k.fy == depth_k.fy && color_k.cx == depth_k.cx && color_k.cy == depth_k.cy &&
+                            (!sequence->info.depth_to_color || *sequence->info.depth_to_color == glm::dmat4(1.0));
     std::unique_ptr<landmarks::LandmarkDetector> detector;
     std::optional<landmarks::LandmarkTracker> face_tracker;
     if (options.neck == NeckSource::dlib) {
@@ -72,7 +76,7 @@ Result<TorsoEvaluation> evaluate_torso(gpu::Context& context, const std::filesys
     std::optional<io::RgbdSourceFrame> last_frame;
     glm::dmat4 last_pose(1.0);
     for (size_t i = 0; i < ids.size(); ++i) {
-        const bool with_color = options.neck == NeckSource::dlib || (!options.overlay.empty() && i + 1 == ids.size());
+        const bool with_color = options.neck == NeckSource::dlib || registered || (!options.overlay.empty() && i + 1 == ids.size());
         auto frame = (*source)->load(ids[i], with_color);
         if (!frame) return frame.error();
         const std::string at = where + ", frame " + std::to_string(ids[i]);
@@ -97,7 +101,7 @@ Result<TorsoEvaluation> evaluate_torso(gpu::Context& context, const std::filesys
             continue;  // no face yet: nothing to cut the torso from
         }
         if ((*tracker)->building()) {
-            if (auto ok = (*tracker)->add_calibration_frame(frame->depth_mm, *neck); !ok) return make_error(at + ": " + ok.error().reason);
+            if (auto ok = (*tracker)->add_calibration_frame(frame->depth_mm, *neck, registered ? &frame->color : nullptr); !ok) return make_error(at + ": " + ok.error().reason);
             ++eval.calibration_frames;
             if (!(*tracker)->building()) {
                 const TorsoProxy& p = (*tracker)->proxy();
@@ -112,7 +116,7 @@ Result<TorsoEvaluation> evaluate_torso(gpu::Context& context, const std::filesys
             continue;
         }
         const auto start = std::chrono::steady_clock::now();
-        auto step = (*tracker)->track(frame->depth_mm, *neck);
+        auto step = (*tracker)->track(frame->depth_mm, *neck, registered ? &frame->color : nullptr);
         if (!step) return make_error(at + ": " + step.error().reason);
         TorsoFrameResult r;
         r.ms = ms_since(start);
@@ -160,9 +164,9 @@ Result<TorsoEvaluation> evaluate_torso(gpu::Context& context, const std::filesys
     if (!options.overlay.empty() && last_frame) {
         auto drawn = (*tracker)->draw_depth(last_pose);
         if (!drawn) return drawn.error();
-        const bool registered = last_frame->color.width == drawn->width && last_frame->color.height == drawn->height &&
+        const bool on_color = last_frame->color.width == drawn->width && last_frame->color.height == drawn->height &&
                                 color_k.fx == depth_k.fx && color_k.cx == depth_k.cx && color_k.cy == depth_k.cy;
-        if (auto ok = write_torso_overlay(options.overlay, *last_frame, *drawn, registered); !ok) return ok.error();
+        if (auto ok = write_torso_overlay(options.overlay, *last_frame, *drawn, on_color); !ok) return ok.error();
     }
     return eval;
 }

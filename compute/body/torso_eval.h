@@ -28,6 +28,8 @@ struct TorsoEvalOptions {
     std::filesystem::path landmark_model;  // dlib's predictor; empty: its default
     std::filesystem::path overlay;         // a JPEG of the proxy over the last tracked frame; empty: none
     int max_frames = 0;                    // only the first max_frames frames; 0: all
+    // Hand the colour to the tracker (registered sequences only: Biwi's colour is another camera).
+    bool use_color = false;
 };
 
 struct TorsoFrameResult {

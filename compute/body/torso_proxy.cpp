@@ -161,7 +161,13 @@ Result<io::TriangleMesh> mesh_depth_region(const Image<float>& depth_m, const Im
 }
 
 Result<TorsoProxy> build_torso_proxy(const std::vector<Image<uint16_t>>& depth_mm, const std::vector<NeckLine>& necks,
-                                     const Intrinsics& k, const TorsoProxyParams& params) {
+                                     const Intrinsics& k, const TorsoProxyParams& params,
+                                     const std::vector<Image<glm::u8vec3>>* colors) {
+    if (colors) {
+        if (colors->size() != depth_mm.size()) return make_error("torso proxy: one colour image per depth frame is needed");
+        for (const auto& c : *colors)
+            if (c.width != k.width || c.height != k.height) return make_error("torso proxy: a colour image of another size than depth");
+    }
     if (necks.size() != depth_mm.size()) return make_error("torso proxy: one neck line per depth frame is needed");
     if (!depth_mm.empty() && (depth_mm[0].width != k.width || depth_mm[0].height != k.height))
         return make_error("torso proxy: the depth frames are " + std::to_string(depth_mm[0].width) + "×" +
@@ -172,7 +178,18 @@ Result<TorsoProxy> build_torso_proxy(const std::vector<Image<uint16_t>>& depth_m
     if (!region) return region.error();
     auto mesh = mesh_depth_region(*average, region->mask, k, params);
     if (!mesh) return mesh.error();
-    return TorsoProxy{std::move(*mesh), std::move(*region), std::move(*average)};
+    TorsoProxy proxy{std::move(*mesh), std::move(*region), std::move(*average), {}, {}};
+    if (colors && !colors->empty()) {
+        proxy.albedo = Image<glm::u8vec4>(k.width, k.height);
+        for (size_t i = 0; i < proxy.albedo.pixels.size(); ++i) {
+            glm::dvec3 sum(0);
+            for (const auto& c : *colors) sum += glm::dvec3(c.pixels[i]);
+            proxy.albedo.pixels[i] = glm::u8vec4(glm::u8vec3(glm::round(sum / double(colors->size()))), 255);
+        }
+        for (const glm::vec3& p : proxy.mesh.positions)
+            proxy.uvs.push_back({float((p.x / p.z * k.fx + k.cx) / k.width), float((p.y / p.z * k.fy + k.cy) / k.height)});
+    }
+    return proxy;
 }
 
 }  // namespace headon::body

@@ -15,7 +15,8 @@
 #include <cstdint>
 #include <vector>
 
-#include <glm/vec2.hpp>
+#include <glm/glm.hpp>
+#include <glm/gtc/type_precision.hpp>
 
 #include "compute/landmarks/face_landmarks.h"
 #include "engine/io/mesh_file.h"
@@ -88,11 +89,17 @@ struct TorsoProxy {
     io::TriangleMesh mesh;  // the averaged frames' camera frame
     TorsoRegion region;
     Image<float> average_m;
+    // With colour frames: their per-pixel mean (the proxy's texture) and each vertex's pixel as a
+    // texture coordinate; empty without.
+    Image<glm::u8vec4> albedo;
+    std::vector<glm::vec2> uvs;
 };
 
-// The three steps above; `necks` holds each frame's neck line.
+// The three steps above; `necks` holds each frame's neck line; `colors`, when given, one colour
+// image per frame registered to depth (errors: another count or size).
 Result<TorsoProxy> build_torso_proxy(const std::vector<Image<uint16_t>>& depth_mm, const std::vector<NeckLine>& necks,
-                                     const Intrinsics& k, const TorsoProxyParams& params);
+                                     const Intrinsics& k, const TorsoProxyParams& params,
+                                     const std::vector<Image<glm::u8vec3>>* colors = nullptr);
 
 // The cut row of one frame's neck line under the neck (clamped to the image).
 int neck_cut_row(const NeckLine& neck, const TorsoProxyParams& params, int height);

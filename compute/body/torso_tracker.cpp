@@ -25,28 +25,37 @@ Result<std::unique_ptr<TorsoTracker>> TorsoTracker::create(gpu::Context& context
     return std::unique_ptr<TorsoTracker>(new TorsoTracker(context, depth, params));
 }
 
-Result<void> TorsoTracker::add_calibration_frame(const Image<uint16_t>& depth_mm, const NeckLine& neck) {
+Result<void> TorsoTracker::add_calibration_frame(const Image<uint16_t>& depth_mm, const NeckLine& neck,
+                                                 const Image<glm::u8vec3>* color) {
     if (!building()) return make_error("torso tracking: the proxy is already built");
     if (depth_mm.width != m_intrinsics.width || depth_mm.height != m_intrinsics.height)
         return make_error("torso tracking: a depth frame of " + std::to_string(depth_mm.width) + "×" + std::to_string(depth_mm.height) +
                           ", the camera is " + std::to_string(m_intrinsics.width) + "×" + std::to_string(m_intrinsics.height));
     m_frames.push_back(depth_mm);
     m_necks.push_back(neck);
+    if (color && color->width == depth_mm.width && color->height == depth_mm.height)
+        m_colors.push_back(*color);
+    else
+        m_all_colored = false;
     if (int(m_frames.size()) < m_params.proxy.calibration_frames) return {};
-    auto proxy = build_torso_proxy(m_frames, m_necks, m_intrinsics, m_params.proxy);
+    auto proxy = build_torso_proxy(m_frames, m_necks, m_intrinsics, m_params.proxy, m_all_colored ? &m_colors : nullptr);
     m_frames.clear();
     m_necks.clear();
+    m_colors.clear();
     if (!proxy) return proxy.error();
-    auto tracker = icp::ProxyTracker::create(m_context, m_intrinsics, proxy->mesh, m_params.icp);
+    const icp::ProxyTexture texture{proxy->albedo, proxy->uvs};
+    auto tracker = icp::ProxyTracker::create(m_context, m_intrinsics, proxy->mesh, m_params.icp,
+                                             proxy->uvs.empty() ? nullptr : &texture);
     if (!tracker) return tracker.error();
     m_proxy = std::move(*proxy);
     m_tracker = std::move(*tracker);
     return {};
 }
 
-Result<TorsoStep> TorsoTracker::track(const Image<uint16_t>& depth_mm, const NeckLine& neck) {
+Result<TorsoStep> TorsoTracker::track(const Image<uint16_t>& depth_mm, const NeckLine& neck, const Image<glm::u8vec3>* color) {
     if (building()) return make_error("torso tracking: the proxy is not built yet (calibration frames missing)");
-    auto aligned = m_tracker->align(m_params.clear_frames_above_neck ? clear_above_neck(depth_mm, neck, m_params.proxy) : depth_mm, m_pose);
+    auto aligned = m_tracker->align(m_params.clear_frames_above_neck ? clear_above_neck(depth_mm, neck, m_params.proxy) : depth_mm,
+                                    m_pose, color);
     if (!aligned) return aligned.error();
     TorsoStep step;
     step.inliers = aligned->inliers;

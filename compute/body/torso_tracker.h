@@ -48,9 +48,13 @@ public:
     bool building() const { return !m_tracker; }
     // Adds a frame to the proxy's average; the last one builds the proxy. Errors: a frame of another
     // size, a proxy that cannot be built (no body below the neck: the message says why).
-    Result<void> add_calibration_frame(const Image<uint16_t>& depth_mm, const NeckLine& neck);
+    // `color` (registered to depth) on every calibration frame textures the proxy, so that a hybrid
+    // method (params.icp.icp.method) adds the photometric term; it is then needed on every tracked
+    // frame too (without it that frame is aligned by depth only).
+    Result<void> add_calibration_frame(const Image<uint16_t>& depth_mm, const NeckLine& neck,
+                                       const Image<glm::u8vec3>* color = nullptr);
     // Errors: called while building, a frame of another size, GPU failures.
-    Result<TorsoStep> track(const Image<uint16_t>& depth_mm, const NeckLine& neck);
+    Result<TorsoStep> track(const Image<uint16_t>& depth_mm, const NeckLine& neck, const Image<glm::u8vec3>* color = nullptr);
 
     const TorsoProxy& proxy() const { return *m_proxy; }  // after building
     // The proxy's depth drawn at a pose (metres, 0 where empty), e.g. for an overlay.
@@ -65,6 +69,8 @@ private:
     TorsoParams m_params;
     std::vector<Image<uint16_t>> m_frames;
     std::vector<NeckLine> m_necks;
+    std::vector<Image<glm::u8vec3>> m_colors;
+    bool m_all_colored = true;
     std::optional<TorsoProxy> m_proxy;
     std::unique_ptr<icp::ProxyTracker> m_tracker;
     glm::dmat4 m_pose{1.0};

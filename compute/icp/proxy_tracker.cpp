@@ -6,6 +6,7 @@
 #include "compute/depth/depth_passes.h"
 #include "compute/depth/depth_upload.h"
 #include "compute/icp/icp_passes.h"
+#include "common/raster_interface.h"
 #include "compute/raster/raster_passes.h"
 #include "engine/graph/frame_graph.h"
 #include "engine/util/statistics.h"
@@ -17,7 +18,8 @@ ProxyTracker::ProxyTracker(gpu::Context& context, const Intrinsics& intrinsics, 
     : m_context(context), m_intrinsics(intrinsics), m_params(params), m_pool(context) {}
 
 Result<std::unique_ptr<ProxyTracker>> ProxyTracker::create(gpu::Context& context, const Intrinsics& intrinsics,
-                                                           const io::TriangleMesh& proxy, const ProxyTrackerParams& params) {
+                                                           const io::TriangleMesh& proxy, const ProxyTrackerParams& params,
+                                                           const ProxyTexture* texture) {
     if (auto ok = depth::validate(params.depth, intrinsics); !ok) return ok.error();
     if (params.depth.levels > int(params.icp.iterations.size()))
         return make_error("proxy tracking: levels must be between 1 and " + std::to_string(params.icp.iterations.size()));
@@ -25,6 +27,15 @@ Result<std::unique_ptr<ProxyTracker>> ProxyTracker::create(gpu::Context& context
     if (!mesh) return mesh.error();
     std::unique_ptr<ProxyTracker> t(new ProxyTracker(context, intrinsics, params));
     t->m_proxy = std::move(*mesh);
+    if (texture) {
+        if (texture->uvs.size() != proxy.positions.size())
+            return make_error("proxy tracking: " + std::to_string(texture->uvs.size()) + " texture coordinates for " +
+                              std::to_string(proxy.positions.size()) + " vertices");
+        auto made = raster::Texture::create(context, texture->albedo, "proxy.albedo");
+        if (!made) return made.error();
+        t->m_texture = std::move(*made);
+        t->m_uvs = texture->uvs;
+    }
     auto state = gpu::Buffer::create(context, {.size = sizeof(shader::IcpState), .name = "proxy.icp.state"});
     if (!state) return state.error();
     t->m_state = std::move(*state);
@@ -54,28 +65,51 @@ Result<Image<float>> ProxyTracker::draw_depth(const glm::dmat4& camera_from_prox
     return out;
 }
 
-Result<ProxyAlignment> ProxyTracker::align(const Image<uint16_t>& depth_mm, const glm::dmat4& start) {
+Result<ProxyAlignment> ProxyTracker::align(const Image<uint16_t>& depth_mm, const glm::dmat4& start,
+                                           const Image<glm::u8vec3>* color) {
+    const bool photometric = m_texture && color && m_params.icp.method == Method::hybrid;
+    IcpParams icp = m_params.icp;
+    if (!photometric) icp.method = Method::point_to_plane;
     graph::FrameGraph graph(&m_context, &m_pool);
-    auto uploaded = depth::add_frame_upload(graph, m_intrinsics, depth_mm, nullptr, false, "proxy tracking", "proxy");
+    auto uploaded = depth::add_frame_upload(graph, m_intrinsics, depth_mm, color, photometric, "proxy tracking", "proxy");
     if (!uploaded) return uploaded.error();
     depth::DepthPyramid frame = depth::add_depth_preprocessing(graph, *uploaded, m_params.depth);
 
     // The proxy seen from the starting pose, as a pyramid ICP can align to (as ModelTracker does
-    // with its ray cast).
-    graph::BufferHandle drawn = draw_proxy_depth(graph, *m_proxy, m_intrinsics, start);
+    // with its ray cast); with colour, its intensity too.
+    graph::BufferHandle drawn, intensity;
+    if (photometric) {
+        raster::MeshRasterInput mesh = m_proxy->import(graph, glm::mat4(start));
+        mesh.uvs = graph.upload_new_buffer("proxy.uvs", m_uvs.data(), m_uvs.size() * sizeof(glm::vec2));
+        mesh.albedo = m_texture->import(graph);
+        shader::ShLighting unlit{};
+        unlit.coefficients[0] = glm::vec4(glm::vec3(1.0f / 0.282095f), 0.0f);  // Y₀₀ · c₀ = 1 for every normal
+        raster::RasterView view{m_intrinsics, 0.05f};
+        view.lighting = graph.upload_new_buffer("proxy.lighting", &unlit, sizeof(unlit));
+        raster::RasterTargets targets = raster::add_mesh_raster(graph, view, mesh);
+        drawn = graph.copy_image_to_new_buffer("proxy.mesh.depth", targets.depth);
+        intensity = depth::add_intensity(graph, graph.copy_image_to_new_buffer("proxy.mesh.colour", targets.colour), m_intrinsics);
+    } else {
+        drawn = draw_proxy_depth(graph, *m_proxy, m_intrinsics, start);
+    }
     depth::DepthPyramid target;
-    target.levels.push_back(
-        {m_intrinsics, drawn, depth::add_vertex_normal(graph, drawn, m_intrinsics, 0, m_params.depth), {}, {}});
+    auto gradient = [&](graph::BufferHandle i, const Intrinsics& k, int level) {
+        return photometric ? depth::add_gradient(graph, i, k, level) : graph::BufferHandle{};
+    };
+    target.levels.push_back({m_intrinsics, drawn, depth::add_vertex_normal(graph, drawn, m_intrinsics, 0, m_params.depth),
+                             intensity, gradient(intensity, m_intrinsics, 0)});
     for (int level = 1; level < m_params.depth.levels; ++level) {
         const depth::PyramidLevel& fine = target.levels.back();
         const Intrinsics k = m_intrinsics.at_level(level);
         graph::BufferHandle d = depth::add_downsample(graph, fine.depth, fine.intrinsics, level, m_params.depth);
-        target.levels.push_back({k, d, depth::add_vertex_normal(graph, d, k, level, m_params.depth), {}, {}});
+        graph::BufferHandle i =
+            photometric ? depth::add_intensity_downsample(graph, fine.intensity, fine.intrinsics, level) : graph::BufferHandle{};
+        target.levels.push_back({k, d, depth::add_vertex_normal(graph, d, k, level, m_params.depth), i, gradient(i, k, level)});
     }
     const shader::IcpState initial = icp::make_state(glm::mat4(1.0f));
     graph::BufferHandle state =
         graph.add_upload("proxy.icp.state.init", graph.import_buffer("proxy.icp.state", m_state), &initial, sizeof(initial));
-    state = icp::add_icp_alignment(graph, frame, target, state, m_params.icp);
+    state = icp::add_icp_alignment(graph, frame, target, state, icp);
     shader::IcpState result{};
     graph.add_readback("proxy.icp.state.readback", state,
                        [&](const std::byte* data, size_t) { std::memcpy(&result, data, sizeof(result)); });

@@ -17,6 +17,7 @@
 #include "compute/depth/depth_params.h"
 #include "compute/icp/icp_params.h"
 #include "compute/raster/static_mesh.h"
+#include "compute/raster/texture.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/resources.h"
 #include "engine/graph/transient_pool.h"
@@ -45,14 +46,26 @@ struct ProxyAlignment {
     size_t compared = 0, drawn = 0;
 };
 
+// Optional colour for the photometric term of the hybrid ICP (params.icp.method = hybrid): the
+// proxy drawn with this albedo (unlit: the SH lighting is a constant 1) gives the target's
+// intensity, the frame's registered colour the source's.
+struct ProxyTexture {
+    Image<glm::u8vec4> albedo;
+    std::vector<glm::vec2> uvs;  // one per proxy vertex, glTF convention (origin top left)
+};
+
 class ProxyTracker {
 public:
     // Errors: invalid intrinsics or parameters, an empty proxy, GPU allocation.
+    // With `texture` (uvs of another count: an error) and a hybrid method, align() uses colour too.
     static Result<std::unique_ptr<ProxyTracker>> create(gpu::Context& context, const Intrinsics& intrinsics,
-                                                        const io::TriangleMesh& proxy, const ProxyTrackerParams& params);
+                                                        const io::TriangleMesh& proxy, const ProxyTrackerParams& params,
+                                                        const ProxyTexture* texture = nullptr);
 
-    // Aligns the proxy, starting at `start` (proxy → camera), to the frame's depth.
-    Result<ProxyAlignment> align(const Image<uint16_t>& depth_mm, const glm::dmat4& start);
+    // Aligns the proxy, starting at `start` (proxy → camera), to the frame's depth — and to its colour
+    // (registered to depth) when the tracker has a texture and a hybrid method; else point-to-plane.
+    Result<ProxyAlignment> align(const Image<uint16_t>& depth_mm, const glm::dmat4& start,
+                                 const Image<glm::u8vec3>* color = nullptr);
 
     // The proxy's depth drawn at `camera_from_proxy` (metres, 0 where empty), e.g. to lift points.
     Result<Image<float>> draw_depth(const glm::dmat4& camera_from_proxy);
@@ -65,6 +78,8 @@ private:
     ProxyTrackerParams m_params;
     graph::TransientPool m_pool;
     std::optional<raster::StaticMesh> m_proxy;
+    std::optional<raster::Texture> m_texture;
+    std::vector<glm::vec2> m_uvs;
     gpu::Buffer m_state;
 };
 

@@ -105,3 +105,50 @@ TEST_F(TorsoTracking, AFrameWithoutTheTorsoIsLost) {
     EXPECT_EQ(step->camera_from_rest, glm::dmat4(1.0));
 }
 
+
+// The photometric term (hybrid ICP against the proxy textured with the averaged colour): a striped
+// chest moved as above is recovered as well, and the track uses the colour without validation
+// messages. The frame's colour is the rest colour carried along with the motion.
+TEST_F(TorsoTracking, RecoversAKnownMotionWithThePhotometricTerm) {
+    Image<glm::u8vec3> rest_color(kCamera.width, kCamera.height);
+    for (int y = 0; y < rest_color.height; ++y)
+        for (int x = 0; x < rest_color.width; ++x) rest_color.at(x, y) = glm::u8vec3((y / 8) % 2 ? 200 : 60, 90, (x / 16) % 2 ? 40 : 160);
+    body::TorsoParams params;
+    params.proxy.calibration_frames = 2;
+    params.icp.icp.method = icp::Method::hybrid;
+    auto tracker = body::TorsoTracker::create(gpu_context(), kCamera, params);
+    ASSERT_TRUE(tracker.ok()) << tracker.error().reason;
+    const Image<uint16_t> rest = seated_person();
+    for (int i = 0; i < 2; ++i) ASSERT_TRUE((*tracker)->add_calibration_frame(rest, neck_line(), &rest_color).ok());
+    ASSERT_FALSE((*tracker)->proxy().uvs.empty());
+
+    const Image<uint16_t> wall(kCamera.width, kCamera.height, uint16_t(2300));
+    const glm::dvec3 pivot(0, 0.45, 0.92);
+    glm::dmat4 truth(1.0);
+    body::TorsoStep last;
+    for (int step = 1; step <= 3; ++step) {
+        const double f = step / 3.0;
+        truth = glm::translate(glm::dmat4(1.0), pivot + glm::dvec3(0.01 * f, 0, 0)) *
+                glm::rotate(glm::dmat4(1.0), glm::radians(3.0 * f), glm::dvec3(0, 1, 0)) * glm::translate(glm::dmat4(1.0), -pivot);
+        auto drawn = (*tracker)->draw_depth(truth);
+        ASSERT_TRUE(drawn.ok());
+        Image<glm::u8vec3> color(kCamera.width, kCamera.height);
+        const glm::dmat4 back = glm::inverse(truth);
+        for (int y = 0; y < color.height; ++y)
+            for (int x = 0; x < color.width; ++x) {
+                const double z = drawn->at(x, y);
+                if (z <= 0) continue;
+                const glm::dvec4 p((x + 0.5 - kCamera.cx) / kCamera.fx * z, (y + 0.5 - kCamera.cy) / kCamera.fy * z, z, 1.0);
+                const glm::dvec4 r = back * p;
+                const int rx = int(r.x / r.z * kCamera.fx + kCamera.cx), ry = int(r.y / r.z * kCamera.fy + kCamera.cy);
+                if (rest_color.contains(rx, ry)) color.at(x, y) = rest_color.at(rx, ry);
+            }
+        auto tracked = (*tracker)->track(to_millimetres(*drawn, wall), neck_line(), &color);
+        ASSERT_TRUE(tracked.ok()) << tracked.error().reason;
+        EXPECT_FALSE(tracked->lost);
+        last = *tracked;
+    }
+    EXPECT_LT(rotation_between_deg(last.camera_from_rest, truth), 0.5);
+    const glm::dvec3 at_pivot(last.camera_from_rest * glm::dvec4(pivot, 1.0)), true_pivot(truth * glm::dvec4(pivot, 1.0));
+    EXPECT_LT(glm::distance(at_pivot, true_pivot) * 1e3, 3.0);
+}

@@ -61,8 +61,12 @@ TEST(TorsoProxy, KeepsTheBodyBelowTheNeckAsOneComponentWithoutWallHeadOrNeck) {
     for (int y = 0; y < 240; ++y)
         for (int x = 0; x < 320; ++x) {
             const bool in = region->mask.at(x, y) != 0;
-            if (depth.at(x, y) == kWall) EXPECT_FALSE(in) << "wall at " << x << "," << y;
-            if (y < 125) EXPECT_FALSE(in) << "above the body at " << x << "," << y;
+            if (depth.at(x, y) == kWall) {
+                EXPECT_FALSE(in) << "wall at " << x << "," << y;
+            }
+            if (y < 125) {
+                EXPECT_FALSE(in) << "above the body at " << x << "," << y;
+            }
         }
     EXPECT_FALSE(region->mask.at(160, 130));  // the neck column above the cut
     EXPECT_TRUE(region->mask.at(100, 130));   // the shoulder beside it
