@@ -10,8 +10,8 @@ add_test(NAME e2e.torso_setup_performance
 set_tests_properties(e2e.torso_setup_performance PROPERTIES FIXTURES_REQUIRED face_model FIXTURES_SETUP torso_performance)
 # Limits: this clip measured 1.04° / 1.57 mm (median rotation / translation error); the first 30
 # frames of seeds 1–5 run the same way gave 2.28 / 1.43 / 0.45 / 1.37° and 2.9 / 2.2 / 0.7 / 1.2 mm,
-# and 4.77° / 8.8 mm for seed 5, whose V-neck's skin (it moves with the head) lies below the cut
-# (docs/accuracy.md). Held: 2.5° and 4 mm, above every seed but the V-neck. The truth turns only
+# (seed 3 wears a V-neck too) and 4.77° / 8.8 mm for seed 5, whose V-neck's skin (it moves with the
+# head) lies below the cut (docs/accuracy.md). Held: 2.5° and 4 mm, above every seed but seed 5. The truth turns only
 # 0.14° in this clip, so this check cannot tell a frozen track from a good one; the GPU test
 # TorsoTracking.RecoversAKnownTorsoMotion does that.
 headon_e2e(torso_eval_synth
