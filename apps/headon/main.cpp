@@ -34,6 +34,7 @@ void print_usage() {
         "  render --rig RIGDIR (--params FILE.jsonl | --groundtruth SEQDIR) --out OUT.mp4|DIR   the target re-rendered\n"
         "  eval render --rig RIGDIR --groundtruth SEQDIR   self-reenactment against a synthetic actor's frames\n"
         "  eval gaze --sequence SEQDIR [--landmarks truth|dlib]   gaze and blinks against the studio's truth\n"
+        "  eval torso --sequence SEQDIR [--neck truth|dlib]   the source's torso track against the truth\n"
         "  params --groundtruth SEQDIR --rig RIGDIR --out FILE.jsonl   the studio's truth as render parameters\n"
         "  track --sequence DIR [--out FILE.jsonl] [--groundtruth]   source tracking (see `headon track --help`)\n"
         "\n"
