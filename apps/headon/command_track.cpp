@@ -1,5 +1,6 @@
-// `headon track --sequence DIR [--landmarks dlib|truth] [--frames N] [--out FILE.jsonl]
-//  [--groundtruth] [--json FILE]`: source tracking (issue 11), RGB-D face tracking so far.
+// `headon track --sequence DIR [--out FILE.jsonl] [--rig RIGDIR] [--landmarks dlib|truth]
+//  [--frames N] [--groundtruth] [--json FILE]`: source tracking (issue 11) — face pose and
+// expression, torso, gaze and blinks per frame of an RGB-D sequence.
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -10,11 +11,14 @@
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
 #include "apps/headon/progress.h"
-#include "compute/facetrack/face_tracker.h"
+#include "compute/body/pose_fit.h"
+#include "compute/facetrack/source_tracker.h"
 #include "compute/facetrack/track_eval.h"
 #include "compute/landmarks/dlib_landmarks.h"
 #include "compute/landmarks/landmark_tracker.h"
+#include "compute/vbr/render_params.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/rig_bundle.h"
 #include "engine/io/sequence.h"
 #include "engine/util/quoted.h"
 
@@ -29,10 +33,14 @@ void print_track_help() {
         "usage: headon track --sequence DIR [options]\n"
         "\n"
         "Tracks the person in an RGB-D sequence: the face model's head pose and 53 expression weights\n"
-        "per frame, by Gauss-Newton on the GPU against the depth and the 68 landmarks.\n"
+        "(Gauss-Newton on the GPU against the depth and the 68 landmarks), the torso (a proxy from the\n"
+        "first 20 frames, then ICP), the gaze and blinks.\n"
         "\n"
         "  --sequence DIR        an RGB-D sequence folder (registered colour and depth)\n"
-        "  --out FILE.jsonl      per-frame parameters (one JSON object per line)\n"
+        "  --out FILE.jsonl      per-frame parameters, one JSON object per line (docs/formats.md,\n"
+        "                        \"Tracking output\"); with --rig, lines `headon render --params` reads\n"
+        "  --rig RIGDIR          a target rig: the tracked motions (relative to the first frames) as its\n"
+        "                        joint rotations, the gaze as its gaze classes\n"
         "  --landmarks dlib|truth   where the 68 landmarks come from (default dlib; truth: the\n"
         "                        sequence's ground truth, to separate landmark from tracking error)\n"
         "  --frames N            only the first N frames\n"
@@ -52,6 +60,24 @@ nlohmann::json matrix_rows(const glm::dmat4& m) {
     return rows;
 }
 
+// The tracker's own fields of a frame (docs/formats.md, "Tracking output").
+nlohmann::ordered_json tracking_json(const facetrack::SourceFrame& f) {
+    nlohmann::ordered_json t;
+    t["face_tracked"] = f.face.tracked;
+    if (!f.face.tracked) t["face_lost"] = f.face.lost_reason;
+    t["head_to_camera"] = matrix_rows(f.face.model_to_camera);
+    if (f.torso) {
+        t["torso_from_rest"] = matrix_rows(f.torso->camera_from_rest);
+        t["torso_lost"] = f.torso->lost;
+    } else {
+        t["torso_building"] = f.torso_building;
+    }
+    if (f.gaze)
+        t["gaze"] = {{"valid", f.gaze->valid}, {"yaw_deg", f.gaze->yaw_deg}, {"pitch_deg", f.gaze->pitch_deg},
+                     {"closed", f.gaze->closed}, {"closure", {f.gaze->closure[0], f.gaze->closure[1]}}};
+    return t;
+}
+
 }  // namespace
 
 int run_track(Args& args) {
@@ -61,6 +87,7 @@ int run_track(Args& args) {
     }
     auto sequence_dir = args.value("--sequence");
     auto out_path = args.value("--out");
+    auto rig_dir = args.value("--rig");
     auto json_path = args.value("--json");
     auto face_model_path = args.value("--face-model");
     const fs::path ict = args.value("--ict").value_or(std::string(HEADON_SHARED_DIR) + "/assets/ict-facekit.tar.xz");
@@ -86,15 +113,35 @@ int run_track(Args& args) {
     if (!sequence->info.depth || !sequence->info.depth->calibration || !sequence->info.color)
         return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
                     " needs colour and calibrated depth (RGB-only tracking is not built yet)");
-    const Intrinsics depth_camera = sequence->info.depth->calibration->pinhole;
+    const Intrinsics camera = sequence->info.depth->calibration->pinhole;
+    const bool registered = sequence->info.color->calibration && sequence->info.color->calibration->pinhole.width == camera.width &&
+                            sequence->info.color->calibration->pinhole.height == camera.height &&
+                            sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0);
+    if (!registered)
+        return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
+                    ": colour and depth are not one camera (registering them first is not built yet)");
+    std::optional<io::RigBundle> rig;
+    if (rig_dir) {
+        auto opened = io::open_rig_bundle(*rig_dir);
+        if (!opened) return fail(opened.error().reason);
+        rig = std::move(*opened);
+    }
     auto model = load_or_convert_face_model(face_model_path, ict, "track");
     if (!model) return fail(model.error().reason);
+    if (rig && rig->mesh.morphs.target_count() != model->expression_count)
+        return fail("the rig " + headon::quoted(fs::path(*rig_dir)) + " has " + std::to_string(rig->mesh.morphs.target_count()) +
+                    " morph targets, the face model " + std::to_string(model->expression_count) + " expressions");
     auto model_gpu = face::FaceModelGpu::create(*gpu, *model);
     if (!model_gpu) return fail(model_gpu.error().reason);
-    facetrack::FaceTrackParams params;
-    params.depth.depth_scale = float(sequence->info.depth->unit_m);
-    auto tracker = facetrack::FaceTracker::create(*gpu, *model, *model_gpu, depth_camera, params);
+    facetrack::SourceTrackerParams params;
+    params.face.depth.depth_scale = float(sequence->info.depth->unit_m);
+    auto tracker = facetrack::SourceTracker::create(*gpu, *model, *model_gpu, camera, params);
     if (!tracker) return fail(tracker.error().reason);
+    if (rig && !rig->eyes_dir.empty()) {
+        auto classes = gaze::load_gaze_classes(rig->eyes_dir / "eyes.json");
+        if (!classes) return fail(classes.error().reason);
+        (*tracker)->set_gaze_classes(std::move(*classes));
+    }
 
     const bool need_truth = groundtruth || landmark_source == "truth";
     std::vector<facetrack::FaceTruth> truth;
@@ -113,32 +160,52 @@ int run_track(Args& args) {
     }
 
     const size_t frames = std::min(sequence->frames.size(), size_t(frame_limit.value_or(int64_t(sequence->frames.size()))));
-    std::vector<facetrack::TrackedFace> tracked;
+    std::vector<facetrack::SourceFrame> tracked;
     std::ostringstream lines;
     Progress progress("headon track: frame", frames);
-    double wall_sum = 0, gpu_sum = 0;
+    double wall_sum = 0, face_gpu_sum = 0;
+    std::optional<glm::dmat4> head_reference;  // the first tracked head pose: the motions are relative to it
     for (size_t f = 0; f < frames; ++f) {
         auto frame = io::read_frame(*sequence, f);
         if (!frame) return fail(frame.error().reason);
+        const auto start = std::chrono::steady_clock::now();
         std::optional<landmarks::LandmarkPoints> points;
         if (landmark_tracker) {
             if (auto face = landmark_tracker->next(landmarks::to_grey(frame->color))) points = face->points;
         } else {
             points = truth[f].landmarks_2d;
         }
-        auto result = (*tracker)->track(frame->depth_raw, points);
+        auto result = (*tracker)->track(frame->color, frame->depth_raw, points);
         if (!result) return fail(result.error().reason);
-        wall_sum += result->wall_ms;
-        gpu_sum += result->gpu_ms;
-        nlohmann::json line = {{"frame", f},
-                               {"timestamp_us", sequence->frames[f].timestamp_us},
-                               {"tracked", result->tracked},
-                               {"head_to_camera", matrix_rows(result->model_to_camera)},
-                               {"expression", result->expression}};
-        if (!result->tracked) line["lost"] = result->lost_reason;
+        wall_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        face_gpu_sum += result->face.gpu_ms;
+
+        if (result->face.tracked && !head_reference) head_reference = result->face.model_to_camera;
+        vbr::FrameParams p;
+        p.frame = f;
+        p.timestamp_us = sequence->frames[f].timestamp_us;
+        p.pose.expression = result->face.expression;
+        if (rig) {
+            const glm::dmat4 torso_motion = result->torso ? result->torso->camera_from_rest : glm::dmat4(1.0);
+            const glm::dmat4 head_motion =
+                head_reference ? result->face.model_to_camera * glm::inverse(*head_reference) : glm::dmat4(1.0);
+            const std::vector<double> expression = p.pose.expression;
+            p.pose = body::fit_pose(rig->mesh.skeleton, torso_motion, head_motion).pose;
+            p.pose.expression = expression;
+            if (result->gaze && result->gaze->closed) p.eyes_closed = true;
+            else if (result->gaze && result->gaze->valid) p.gaze_class = result->gaze->gaze_class;
+        }
+        nlohmann::ordered_json line = vbr::render_params_json(p);
+        if (!rig) {  // no skeleton to express the motions on: the tracker's fields only
+            line.erase("torso");
+            line.erase("neck");
+            line.erase("head");
+        }
+        line["tracking"] = tracking_json(*result);
         lines << line.dump() << '\n';
-        progress.update(f + 1, "%s, %u of %u points, %.0f ms", result->tracked ? "tracked" : "lost", result->dense_kept,
-                        result->dense_count, result->wall_ms);
+        progress.update(f + 1, "face %s (%u of %u points), torso %s", result->face.tracked ? "tracked" : "lost",
+                        result->face.dense_kept, result->face.dense_count,
+                        result->torso ? (result->torso->lost ? "lost" : "tracked") : (result->torso_building ? "building" : "none"));
         tracked.push_back(std::move(*result));
     }
     if (out_path)
@@ -146,41 +213,55 @@ int run_track(Args& args) {
 
     nlohmann::json report = {{"frames", frames},
                              {"ms_per_frame", frames ? wall_sum / double(frames) : 0.0},
-                             {"gpu_ms_per_frame", frames ? gpu_sum / double(frames) : 0.0},
+                             {"face_gpu_ms_per_frame", frames ? face_gpu_sum / double(frames) : 0.0},
                              {"landmarks", landmark_source}};
+    size_t face_lost = 0;
+    for (const auto& f : tracked) face_lost += f.face.tracked ? 0 : 1;
+    report["face_lost_frames"] = face_lost;
+    if (face_lost) std::printf("the face was lost in %zu of %zu frames (their lines say why)\n", face_lost, frames);
     if (!tracked.empty()) {
         nlohmann::json passes = nlohmann::json::object();
-        for (const auto& [name, ms] : tracked.back().pass_ms) passes[name] = ms;
-        report["last_frame_pass_ms"] = passes;
+        for (const auto& [name, ms] : tracked.back().face.pass_ms) passes[name] = ms;
+        report["last_frame_face_pass_ms"] = passes;
     }
     if (groundtruth) {
-        const facetrack::FaceTrackEvaluation e =
-            facetrack::evaluate_face_tracking(*model, sequence->info.color->calibration ? sequence->info.color->calibration->pinhole
-                                                                                         : depth_camera,
-                                              truth, tracked);
-        report["head_rot_median_deg"] = e.head_rot_median_deg;
-        report["head_trans_median_mm"] = e.head_trans_median_mm;
-        report["head_rot_max_deg"] = e.head_rot_max_deg;
-        report["head_trans_max_mm"] = e.head_trans_max_mm;
-        report["expr_mae"] = e.expr_mae;
-        report["expr_mae_active"] = e.expr_mae_active;
-        report["expr_mae_inactive"] = e.expr_mae_inactive;
-        report["landmark_px_mean"] = e.landmark_px_mean;
-        report["lost_frames"] = e.lost_frames;
+        const facetrack::SourceTrackEvaluation e = facetrack::evaluate_source_tracking(*model, camera, truth, tracked);
+        report["head_rot_median_deg"] = e.face.head_rot_median_deg;
+        report["head_trans_median_mm"] = e.face.head_trans_median_mm;
+        report["head_rot_max_deg"] = e.face.head_rot_max_deg;
+        report["head_trans_max_mm"] = e.face.head_trans_max_mm;
+        report["expr_mae"] = e.face.expr_mae;
+        report["expr_mae_active"] = e.face.expr_mae_active;
+        report["expr_mae_inactive"] = e.face.expr_mae_inactive;
+        report["landmark_px_mean"] = e.face.landmark_px_mean;
+        report["lost_frames"] = e.face.lost_frames;
+        report["torso_rot_median_deg"] = e.torso_rot_median_deg;
+        report["torso_rot_max_deg"] = e.torso_rot_max_deg;
+        report["torso_frames"] = e.torso_frames;
+        report["gaze_median_deg"] = e.gaze_median_deg;
+        report["gaze_scored_frames"] = e.gaze_scored;
+        report["blink_f1"] = e.blink_f1;
+        report["blinks"] = {{"true_positive", e.blink_true_positive}, {"false_positive", e.blink_false_positive},
+                            {"false_negative", e.blink_false_negative}};
         nlohmann::json per_frame = nlohmann::json::array();
-        for (const auto& fe : e.frames)
+        for (const auto& fe : e.face.frames)
             per_frame.push_back({{"tracked", fe.tracked},
                                  {"rot_deg", fe.rotation_deg},
                                  {"trans_mm", fe.translation_mm},
                                  {"expr_mae", fe.expression_mae},
                                  {"landmark_px", fe.landmark_px}});
         report["per_frame"] = per_frame;
-        std::printf("head rotation median %.2f deg (max %.2f), translation median %.2f mm (max %.2f), expression MAE %.4f "
-                    "(active %.3f, inactive %.4f), landmarks %.2f px, %zu lost of %zu\n",
-                    e.head_rot_median_deg, e.head_rot_max_deg, e.head_trans_median_mm, e.head_trans_max_mm, e.expr_mae,
-                    e.expr_mae_active, e.expr_mae_inactive, e.landmark_px_mean, e.lost_frames, frames);
+        std::printf("face: head rotation median %.2f deg (max %.2f), translation median %.2f mm (max %.2f), expression MAE "
+                    "%.4f (active %.3f, inactive %.4f), landmarks %.2f px, %zu lost of %zu\n",
+                    e.face.head_rot_median_deg, e.face.head_rot_max_deg, e.face.head_trans_median_mm, e.face.head_trans_max_mm,
+                    e.face.expr_mae, e.face.expr_mae_active, e.face.expr_mae_inactive, e.face.landmark_px_mean,
+                    e.face.lost_frames, frames);
+        std::printf("torso: rotation median %.2f deg (max %.2f) over %zu frames; gaze: median %.1f deg over %zu frames; "
+                    "blinks F1 %.2f\n",
+                    e.torso_rot_median_deg, e.torso_rot_max_deg, e.torso_frames, e.gaze_median_deg, e.gaze_scored, e.blink_f1);
     }
-    std::printf("%.1f ms per frame (GPU %.1f ms)\n", report["ms_per_frame"].get<double>(), report["gpu_ms_per_frame"].get<double>());
+    std::printf("%.1f ms per frame (face GPU %.1f ms)\n", report["ms_per_frame"].get<double>(),
+                report["face_gpu_ms_per_frame"].get<double>());
     if (json_path)
         if (auto ok = io::write_file_atomic(*json_path, report.dump(2) + "\n"); !ok) return fail(ok.error().reason);
     return 0;

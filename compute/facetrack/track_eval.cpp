@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "compute/gaze/blink.h"
 #include "compute/landmarks/landmark_eval.h"
+#include "engine/io/sequence_json.h"
 #include "engine/util/quoted.h"
 #include "engine/util/statistics.h"
 
@@ -30,6 +32,19 @@ Result<std::vector<FaceTruth>> read_face_truth(const io::Sequence& sequence, siz
         if (!gt.head_pose || !gt.head_pose->head_to_camera) return make_error(where + ": no 'head_pose.head_to_camera'");
         if (gt.head_pose->camera != "depth") return make_error(where + ": 'head_pose' is not in the depth camera");
         t.head_to_camera = *gt.head_pose->head_to_camera;
+        t.timestamp_us = sequence.frames[f].timestamp_us;
+        if (const auto torso = gt.extra.find("torso_pose"); torso != gt.extra.end() && torso->is_object()) {
+            auto m = io::parse_rigid_rows(torso->value("torso_to_camera", nlohmann::json()),
+                                          sequence.dir / sequence.groundtruth_file,
+                                          "frames[" + std::to_string(f) + "].torso_pose.torso_to_camera");
+            if (!m) return m.error();
+            t.torso_to_camera = *m;
+        }
+        if (const auto g = gt.extra.find("gaze"); g != gt.extra.end() && g->is_object()) {
+            if (g->contains("yaw_deg") && g->contains("pitch_deg") && (*g)["yaw_deg"].is_number() && (*g)["pitch_deg"].is_number())
+                t.gaze = gaze::GazeAngles{(*g)["yaw_deg"].get<double>(), (*g)["pitch_deg"].get<double>()};
+            t.eyes_closed = g->value("closed", false);
+        }
         const auto e = gt.extra.find("expression");
         if (e == gt.extra.end() || !e->is_array() || e->size() != expression_count)
             return make_error(where + ": no 'expression' of " + std::to_string(expression_count) + " weights");
@@ -121,6 +136,56 @@ FaceTrackEvaluation evaluate_face_tracking(const face::FaceModel& model, const I
     e.landmark_px_mean = landmark_count ? landmark_sum / double(landmark_count) : 0.0;
     e.expr_mae_active = active_count ? active_sum / double(active_count) : 0.0;
     e.expr_mae_inactive = inactive_count ? inactive_sum / double(inactive_count) : 0.0;
+    return e;
+}
+
+SourceTrackEvaluation evaluate_source_tracking(const face::FaceModel& model, const Intrinsics& camera,
+                                               const std::vector<FaceTruth>& truth, const std::vector<SourceFrame>& frames) {
+    SourceTrackEvaluation e;
+    std::vector<TrackedFace> faces;
+    for (const SourceFrame& f : frames) faces.push_back(f.face);
+    e.face = evaluate_face_tracking(model, camera, truth, faces);
+    const size_t n = std::min(truth.size(), frames.size());
+
+    std::optional<size_t> first;
+    std::vector<double> torso_errors;
+    for (size_t k = 0; k < n; ++k) {
+        if (!frames[k].torso || frames[k].torso->lost || !truth[k].torso_to_camera) continue;
+        if (!first) first = k;
+        const glm::dmat3 tracked = glm::dmat3(frames[k].torso->camera_from_rest) *
+                                   glm::transpose(glm::dmat3(frames[*first].torso->camera_from_rest));
+        const glm::dmat3 real = glm::dmat3(*truth[k].torso_to_camera) * glm::transpose(glm::dmat3(*truth[*first].torso_to_camera));
+        torso_errors.push_back(rotation_angle_deg(tracked, real));
+    }
+    e.torso_frames = torso_errors.size();
+    if (!torso_errors.empty()) {
+        e.torso_rot_median_deg = median(torso_errors);
+        e.torso_rot_max_deg = *std::max_element(torso_errors.begin(), torso_errors.end());
+    }
+
+    // A fixation: the true gaze moves under 30°/s to both neighbouring frames.
+    auto speed = [&](size_t a, size_t b) {
+        const double dt = double(truth[b].timestamp_us - truth[a].timestamp_us) * 1e-6;
+        if (!truth[a].gaze || !truth[b].gaze || !(dt > 0)) return double(INFINITY);
+        return gaze::angle_between_deg(*truth[a].gaze, *truth[b].gaze) / dt;
+    };
+    std::vector<double> gaze_errors;
+    std::vector<bool> found, closed;
+    for (size_t k = 0; k < n; ++k) {
+        if (!frames[k].gaze) continue;
+        found.push_back(frames[k].gaze->closed);
+        closed.push_back(truth[k].eyes_closed);
+        const bool fixation = truth[k].gaze && (k == 0 || speed(k - 1, k) < 30.0) && (k + 1 >= n || speed(k, k + 1) < 30.0);
+        if (!fixation || truth[k].eyes_closed || !frames[k].gaze->valid) continue;
+        gaze_errors.push_back(gaze::angle_between_deg({frames[k].gaze->yaw_deg, frames[k].gaze->pitch_deg}, *truth[k].gaze));
+    }
+    e.gaze_scored = gaze_errors.size();
+    if (!gaze_errors.empty()) e.gaze_median_deg = median(gaze_errors);
+    const gaze::BinaryScore blinks = gaze::score_binary(found, closed);
+    e.blink_f1 = blinks.f1();
+    e.blink_true_positive = blinks.true_positive;
+    e.blink_false_positive = blinks.false_positive;
+    e.blink_false_negative = blinks.false_negative;
     return e;
 }
 

@@ -11,16 +11,21 @@
 
 #include "compute/face/face_model.h"
 #include "compute/facetrack/face_tracker.h"
+#include "compute/facetrack/source_tracker.h"
 #include "engine/io/sequence.h"
 #include "engine/util/camera.h"
 
 namespace headon::facetrack {
 
 struct FaceTruth {
+    int64_t timestamp_us = 0;
     glm::dmat4 head_to_camera{1.0};
     std::vector<double> expression;
     landmarks::LandmarkPoints landmarks_2d{};
     std::array<bool, 68> landmark_visible{};
+    std::optional<glm::dmat4> torso_to_camera;  // torso_pose.torso_to_camera, when the truth has it
+    std::optional<gaze::GazeAngles> gaze;       // gaze yaw/pitch relative to the head, when it has them
+    bool eyes_closed = false;                   // gaze.closed
 };
 
 // Errors name the sequence and the frame: no ground truth, a frame without head_pose.head_to_camera
@@ -47,6 +52,25 @@ struct FaceTrackEvaluation {
 
 FaceTrackEvaluation evaluate_face_tracking(const face::FaceModel& model, const Intrinsics& camera,
                                            const std::vector<FaceTruth>& truth, const std::vector<TrackedFace>& tracked);
+
+// Torso, gaze and blinks of the whole source tracker (source_tracker.h) beside the face's figures:
+//   torso: the tracked motion and the true one both relative to the first tracked torso frame s,
+//          err_k = ∠(T̂_k T̂_s⁻¹, T_k T_s⁻¹) (as `headon eval torso`);
+//   gaze:  the angle between the estimated and the true gaze direction over the frames whose truth
+//          has open eyes in a fixation (the true gaze moving under 30°/s to both neighbours, as
+//          `headon eval gaze`), where the estimate is valid; blinks: F1 of the estimate's closed
+//          against the truth's gaze.closed over the frames with a gaze estimate.
+struct SourceTrackEvaluation {
+    FaceTrackEvaluation face;
+    size_t torso_frames = 0;  // with a tracked torso pose
+    double torso_rot_median_deg = 0, torso_rot_max_deg = 0;
+    size_t gaze_scored = 0;
+    double gaze_median_deg = 0;
+    double blink_f1 = 0;
+    int blink_true_positive = 0, blink_false_positive = 0, blink_false_negative = 0;
+};
+SourceTrackEvaluation evaluate_source_tracking(const face::FaceModel& model, const Intrinsics& camera,
+                                               const std::vector<FaceTruth>& truth, const std::vector<SourceFrame>& frames);
 
 // The tracked model's 68 landmark vertices, posed, projected into `camera` (pixel centres at +0.5).
 landmarks::LandmarkPoints project_model_landmarks(const face::FaceModel& model, const TrackedFace& face,

@@ -14,7 +14,10 @@ struct TrackStage {
     int iterations = 4;
     float max_distance_m = 0.01f;     // projective matches farther away are pruned
     float max_normal_angle_deg = 45;  // model and frame normals further apart are pruned
-    float point_weight = 1.0f;        // per dense constraint, per mm² (point-to-point)
+    // Point-to-plane dominates: a projective match is the frame's point on the vertex's ray, not its
+    // nearest, so a strong point-to-point pull drags the face along the surface toward the camera's
+    // rays (at weight 1 the head rotation erred by 2.1–2.4° on actors 1 and 2, at 0.1 by 0.4–0.5°).
+    float point_weight = 0.1f;        // per dense constraint, per mm² (point-to-point)
     float plane_weight = 1.0f;        // per dense constraint, per mm² (point-to-plane)
     float landmark_weight = 0.0f;     // per lifted landmark, per mm²
     float robust_scale_m = 0.003f;    // Cauchy scale of the dense matches
@@ -22,11 +25,13 @@ struct TrackStage {
 };
 
 struct FaceTrackParams {
-    // A frame: coarse (half resolution, far-reaching matches, the lifted landmarks steering) then
-    // fine. The previous frame's parameters are the start: at 30 fps a head moves a few millimetres
-    // and degrees between frames, inside the coarse stage's reach.
+    // A frame: coarse (half resolution, far-reaching matches) then fine. The previous frame's
+    // parameters are the start: at 30 fps a head moves a few millimetres and degrees between frames,
+    // inside the coarse stage's reach. dlib's landmarks steer only the starts: their points sit 3–5 mm
+    // from the model's landmark vertices (their annotation convention), and with them on in the
+    // coarse stage the head sat 0.7–0.8 mm off against 0.3–0.4 without (actors 1, 2, 25 frames).
     std::vector<TrackStage> stages = {
-        {.level = 1, .iterations = 4, .max_distance_m = 0.02f, .max_normal_angle_deg = 60, .landmark_weight = 0.5f},
+        {.level = 1, .iterations = 4, .max_distance_m = 0.02f, .max_normal_angle_deg = 60},
         {.level = 0, .iterations = 4, .max_distance_m = 0.008f, .max_normal_angle_deg = 45},
     };
     // The first frame (and a restart after a loss) starts from the mean face rigidly aligned to the

@@ -214,6 +214,20 @@ Result<std::vector<FrameParams>> read_render_params(const std::filesystem::path&
     return frames;
 }
 
+nlohmann::ordered_json render_params_json(const FrameParams& p) {
+    // Keys in the documented order (ordered_json), doubles in their shortest exact form.
+    nlohmann::ordered_json line;
+    line["frame"] = p.frame;
+    line["timestamp_us"] = p.timestamp_us;
+    line["expression"] = p.pose.expression;
+    line["torso"] = {{"rotation", vector_json(p.pose.rotations[torso])}, {"translation_m", vector_json(glm::dvec3(p.pose.root[3]))}};
+    line["neck"] = {{"rotation", vector_json(p.pose.rotations[neck])}};
+    line["head"] = {{"rotation", vector_json(p.pose.rotations[head])}};
+    if (p.gaze_class >= 0) line["gaze"] = {{"class", p.gaze_class}};
+    if (p.eyes_closed) line["gaze"] = {{"closed", true}};
+    return line;
+}
+
 Result<void> write_render_params(const std::filesystem::path& file, const std::vector<FrameParams>& frames) {
     if (frames.empty()) return make_error("render parameters " + quoted(file) + ": no frames to write");
     std::ostringstream out;
@@ -221,17 +235,7 @@ Result<void> write_render_params(const std::filesystem::path& file, const std::v
         const FrameParams& p = frames[i];
         if (const std::string problem = frame_problem(p, i ? &frames[i - 1] : nullptr); !problem.empty())
             return make_error("render parameters " + quoted(file) + ": frame " + std::to_string(p.frame) + " " + problem);
-        // Keys in the documented order (ordered_json), doubles in their shortest exact form.
-        nlohmann::ordered_json line;
-        line["frame"] = p.frame;
-        line["timestamp_us"] = p.timestamp_us;
-        line["expression"] = p.pose.expression;
-        line["torso"] = {{"rotation", vector_json(p.pose.rotations[torso])}, {"translation_m", vector_json(glm::dvec3(p.pose.root[3]))}};
-        line["neck"] = {{"rotation", vector_json(p.pose.rotations[neck])}};
-        line["head"] = {{"rotation", vector_json(p.pose.rotations[head])}};
-        if (p.gaze_class >= 0) line["gaze"] = {{"class", p.gaze_class}};
-        if (p.eyes_closed) line["gaze"] = {{"closed", true}};
-        out << line.dump() << '\n';
+        out << render_params_json(p).dump() << '\n';
     }
     return io::write_file_atomic(file, out.str());
 }

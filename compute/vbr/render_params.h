@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "compute/body/deform_reference.h"
 #include "engine/util/result.h"
 
@@ -32,6 +34,9 @@ struct FrameParams {
 // [0, class_count), a gaze both closed and of a class, an empty file. Blank lines are skipped.
 Result<std::vector<FrameParams>> read_render_params(const std::filesystem::path& file, size_t expression_count,
                                                     int class_count);
+
+// One frame's line as the writer writes it (no checks), for writers that add fields of their own.
+nlohmann::ordered_json render_params_json(const FrameParams& frame);
 
 // Atomic (engine/io/atomic_file.h). Refuses, naming the frame, what the reader would refuse and what
 // the format cannot hold: no frames, a root with a rotation, both a gaze class and closed eyes.

@@ -1,0 +1,57 @@
+#include "compute/facetrack/source_tracker.h"
+
+#include "compute/facetrack/track_eval.h"
+
+namespace headon::facetrack {
+
+Result<std::unique_ptr<SourceTracker>> SourceTracker::create(gpu::Context& context, const face::FaceModel& model,
+                                                             face::FaceModelGpu& model_gpu, const Intrinsics& camera,
+                                                             const SourceTrackerParams& params) {
+    std::unique_ptr<SourceTracker> t(new SourceTracker(model, camera));
+    auto face = FaceTracker::create(context, model, model_gpu, camera, params.face);
+    if (!face) return face.error();
+    t->m_face = std::move(*face);
+    auto torso = body::TorsoTracker::create(context, camera, params.torso);
+    if (!torso) return torso.error();
+    t->m_torso = std::move(*torso);
+    auto gaze = gaze::GazeEstimator::create(context, camera.width, camera.height, params.gaze);
+    if (!gaze) return gaze.error();
+    t->m_gaze = std::move(*gaze);
+    return t;
+}
+
+Result<SourceFrame> SourceTracker::track(const Image<glm::u8vec3>& colour, const Image<uint16_t>& depth_mm,
+                                         const std::optional<landmarks::LandmarkPoints>& points) {
+    SourceFrame out;
+    auto face = m_face->track(depth_mm, points);
+    if (!face) return face.error();
+    out.face = std::move(*face);
+
+    // The neck line: this frame's landmarks, else the tracked face's own.
+    std::optional<landmarks::LandmarkPoints> neck_points = points;
+    if (!neck_points && out.face.tracked) neck_points = project_model_landmarks(m_model, out.face, m_camera);
+    if (!neck_points) {
+        out.torso_problem = "no face to place the neck line";
+    } else if (auto neck = body::neck_line_from_landmarks(*neck_points); !neck) {
+        out.torso_problem = neck.error().reason;
+    } else if (m_torso->building()) {
+        // A proxy that cannot be built from these frames yet is not fatal to the face and gaze.
+        if (auto added = m_torso->add_calibration_frame(depth_mm, *neck); !added)
+            out.torso_problem = added.error().reason;
+        else
+            out.torso_building = true;
+    } else {
+        auto step = m_torso->track(depth_mm, *neck);
+        if (!step) return step.error();
+        out.torso = *step;
+    }
+
+    if (points && out.face.tracked) {
+        auto g = m_gaze->estimate(colour, *points, out.face.model_to_camera, m_camera);
+        if (!g) return g.error();
+        out.gaze = *g;
+    }
+    return out;
+}
+
+}  // namespace headon::facetrack

@@ -1,0 +1,22 @@
+# Source tracking (issue 11), included from e2e.cmake after gaze.cmake and eyes.cmake: `headon track`
+# on the gaze tests' synthetic performance (actor 6, none of the reported seeds 1–5), 30 frames
+# (the torso proxy takes the first 20), dlib's landmarks as a live source would have them. Bounds:
+# see below, from docs/accuracy.md "Face tracking"; then bad input.
+set(TRACK_OUT ${E2E_OUT}/track)
+file(MAKE_DIRECTORY ${TRACK_OUT})
+headon_e2e(track_synth
+  COMMAND ${HEADON_TOOL} track --sequence ${GAZE_SYNTH}/perf --frames 30 --groundtruth --face-model ${E2E_OUT}/face_model.glb
+          --out ${TRACK_OUT}/perf.jsonl --json ${TRACK_OUT}/perf.json
+  JSON ${TRACK_OUT}/perf.json
+  CHECKS "frames>=30;lost_frames<=0;head_rot_median_deg<=TRACK_ROT;head_trans_median_mm<=TRACK_TRANS;expr_mae<=TRACK_EXPR;torso_frames>=9")
+set_tests_properties(e2e.track_synth PROPERTIES FIXTURES_REQUIRED "gaze_synth;face_model")
+# A sequence with no face (the studio's empty scene): every frame marked lost, no crash, exit 0.
+headon_e2e(track_no_face
+  COMMAND ${HEADON_TOOL} track --sequence ${E2E_OUT}/eyes/background --face-model ${E2E_OUT}/face_model.glb
+          --out ${TRACK_OUT}/empty.jsonl --json ${TRACK_OUT}/empty.json
+  JSON ${TRACK_OUT}/empty.json CHECKS "frames>=1;face_lost_frames>=1")
+set_tests_properties(e2e.track_no_face PROPERTIES FIXTURES_REQUIRED "eyes_sequences;face_model")
+headon_e2e(track_bad_landmarks EXPECT_FAIL 2 EXPECT_OUTPUT "--landmarks must be dlib or truth"
+  COMMAND ${HEADON_TOOL} track --sequence ${GAZE_SYNTH}/perf --landmarks tracker)
+headon_e2e(track_not_a_sequence EXPECT_FAIL 1 EXPECT_OUTPUT "headon track: .*nowhere"
+  COMMAND ${HEADON_TOOL} track --sequence ${TRACK_OUT}/nowhere)
