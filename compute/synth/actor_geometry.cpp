@@ -24,8 +24,13 @@ std::vector<const face::FaceRegion*> regions_of(const face::FaceModel& model, Pa
     switch (part) {
         case Part::skin: names.assign(std::begin(k_skin_regions), std::end(k_skin_regions)); break;
         case Part::mouth: names = {"gums_and_tongue", "teeth"}; break;
-        case Part::eye_left: names = {"eyeball_left"}; break;
-        case Part::eye_right: names = {"eyeball_right"}; break;
+        // ICT's eyeball is two nested layers sharing one UV layout: the outer shell ("sclera_*":
+        // the white with the cornea's bulge, meant to be transparent over the iris) and an inner
+        // layer carrying the iris ("iris_*"), whose UVs crowd its front into most of the square.
+        // Drawn opaque, the outer shell hides the inner layer, so only the shell is drawn; painting
+        // both into one texture let the inner layer's iris overwrite the shell's white.
+        case Part::eye_left: names = {"sclera_left"}; break;
+        case Part::eye_right: names = {"sclera_right"}; break;
         // ICT's eyelashes are cards meant for an alpha texture; drawn opaque they read as thick
         // black eyeliner over half the eye, so the part stays empty (the lid margin is painted).
         case Part::lashes: break;
@@ -50,19 +55,24 @@ void fit_sphere(const std::vector<glm::dvec3>& points, glm::dvec3& centre, doubl
     radius = std::sqrt(std::max(0.0, x.w + glm::dot(centre, centre)));
 }
 
-EyeRig make_eye(const face::FaceModel& model, const PosedFace& face, const char* sclera, const char* iris) {
+// The rig of one eyeball, from its outer shell (the drawn surface): the sphere through it, the
+// optical axis through the cornea's cap (the shell's vertices within 0.5 mm of its farthest front
+// point; ICT's iris layer is centred on it) and the pupil on the cornea apex along that axis.
+EyeRig make_eye(const face::FaceModel& model, const PosedFace& face, const char* sclera) {
     EyeRig eye;
     std::vector<glm::dvec3> points;
     const face::FaceRegion* s = model.region(sclera);
-    const face::FaceRegion* r = model.region(iris);
     for (uint32_t v = s->vertex_begin; v < s->vertex_end; ++v) points.push_back(face.rest(v));
     fit_sphere(points, eye.centre, eye.radius);
-    glm::dvec3 mean(0.0);
-    for (uint32_t v = r->vertex_begin; v < r->vertex_end; ++v) mean += face.rest(v);
-    mean /= double(r->vertex_end - r->vertex_begin);
-    eye.axis = glm::normalize(mean - eye.centre);
+    double apex = 0;  // the cornea stands out of the front of the shell (the face looks toward −z)
+    for (const glm::dvec3& p : points)
+        if (p.z < eye.centre.z) apex = std::max(apex, glm::length(p - eye.centre));
+    glm::dvec3 cap(0.0);
+    for (const glm::dvec3& p : points)
+        if (p.z < eye.centre.z && glm::length(p - eye.centre) > apex - 0.0005) cap += glm::normalize(p - eye.centre);
+    eye.axis = glm::normalize(cap);
     double front = 0;
-    for (uint32_t v = r->vertex_begin; v < r->vertex_end; ++v) front = std::max(front, glm::dot(face.rest(v) - eye.centre, eye.axis));
+    for (uint32_t v = s->vertex_begin; v < s->vertex_end; ++v) front = std::max(front, glm::dot(face.rest(v) - eye.centre, eye.axis));
     eye.pupil_rest = eye.centre + eye.axis * front;
     const glm::dvec3 forward(0.0, 0.0, -1.0), cross = glm::cross(eye.axis, forward);
     const double angle = std::atan2(glm::length(cross), glm::dot(eye.axis, forward));
@@ -204,6 +214,11 @@ glm::uvec2 part_tiles(Part part) {
     return {0, 1};
 }
 
+glm::dmat4 eye_pose(const EyeRig& eye, const glm::dmat4& head, const glm::dmat3& gaze) {
+    return head * glm::translate(glm::dmat4(1.0), eye.centre) * glm::dmat4(gaze) * glm::dmat4(eye.to_forward) *
+           glm::translate(glm::dmat4(1.0), -eye.centre);
+}
+
 double hair_mask(const Actor& actor, const glm::dvec3& p, double brow_y, double centre_z) {
     const double theta = std::atan2(p.x, -(p.z - centre_z));
     const double c = std::cos(theta);
@@ -233,8 +248,8 @@ ActorGeometry build_actor_geometry(const Actor& actor, const PosedFace& face, co
                 }
             }
     }
-    g.eyes[0] = make_eye(model, face, "sclera_left", "iris_left");
-    g.eyes[1] = make_eye(model, face, "sclera_right", "iris_right");
+    g.eyes[0] = make_eye(model, face, "sclera_left");
+    g.eyes[1] = make_eye(model, face, "sclera_right");
 
     // Hairline model inputs: the brows' height and the head's front-back centre.
     double brow_y = 0;

@@ -7,9 +7,13 @@
 //   ICT's transparent overlays (lacrimal fluid, eye blend, eye occlusion) and its eyelash cards
 //   are not drawn (Part::lashes is empty: opaque, the cards would read as black eyeliner);
 // - atlas UVs per render vertex: ICT lays parts out in UV tiles u ∈ [k, k+1) (face 0, head and
-//   neck 1, gums 2, teeth 3, eyelashes 6; the eyeballs reuse tile 0); each part's texture holds
-//   its tiles side by side (textures.h);
-// - the eye rig: each eyeball's centre (sphere fit), radius and the rest pupil (the cornea apex);
+//   neck 1, gums 2, teeth 3, eyelashes 6; the eyeballs reuse tile 0, both with the same layout);
+//   each part's texture holds its tiles side by side (textures.h);
+// - the eyeballs: of ICT's two nested layers (an outer shell with the cornea's bulge, an inner
+//   iris layer meant to be seen through it) only the outer shell is drawn, opaque (it hides the
+//   inner one), and painted white, iris and pupil by the angle from its own axis (textures.h);
+// - the eye rig: each eyeball's centre (sphere fit), radius, axis through the cornea's cap and the
+//   rest pupil (the cornea apex);
 // - a hair shell: the scalp's skin triangles offset outward along the rest normals;
 // - the upper body: rings from the ICT mesh's open neck boundary (so head and body join without a
 //   gap) over the shoulders down the torso, skinned to a torso/neck/head skeleton;
@@ -102,6 +106,10 @@ struct ActorGeometry {
     double brow_y = 0;              // the hairline model's inputs (hair_mask): mean y of the brow landmarks,
     double head_centre_z = 0;       // and the head's front–back centre above the brows
 };
+
+// An eyeball's pose for a gaze rotation (gaze_rotation(), scenario.h) under this head pose: rest
+// head frame → camera, head · T(centre) · gaze · to_forward · T(−centre).
+glm::dmat4 eye_pose(const EyeRig& eye, const glm::dmat4& head, const glm::dmat3& gaze);
 
 // UV tiles of each part's texture (first tile, tile count).
 glm::uvec2 part_tiles(Part part);

@@ -74,7 +74,8 @@ Result<std::unique_ptr<ActorRenderer>> ActorRenderer::create(gpu::Context& conte
     };
     for (const TextureUpload& t : {TextureUpload{&r->m_skin, &textures.skin, "synth.texture.skin"},
                                    TextureUpload{&r->m_mouth, &textures.mouth, "synth.texture.mouth"},
-                                   TextureUpload{&r->m_eye, &textures.eye, "synth.texture.eye"},
+                                   TextureUpload{&r->m_eyes[0], &textures.eyes[0], "synth.texture.eye_left"},
+                                   TextureUpload{&r->m_eyes[1], &textures.eyes[1], "synth.texture.eye_right"},
                                    TextureUpload{&r->m_lashes, &textures.lashes, "synth.texture.lashes"},
                                    TextureUpload{&r->m_body, &textures.body, "synth.texture.body"},
                                    TextureUpload{&r->m_background, &textures.background, "synth.texture.background"}}) {
@@ -124,9 +125,8 @@ Result<void> ActorRenderer::render(const FrameState& state, const FrameGeometry&
         const graph::ImageHandle skin = m_skin.import(graph);  // skin and hair shell: imported once
         mesh(Mesh::skin, face.positions, part(0), head, face.normals, uvs, skin);
         mesh(Mesh::mouth, face.positions, part(1), head, face.normals, uvs, m_mouth.import(graph));
-        const graph::ImageHandle eye = m_eye.import(graph);
-        mesh(Mesh::eye_left, face.positions, part(2), frame.eye_poses[0], face.normals, uvs, eye);
-        mesh(Mesh::eye_right, face.positions, part(3), frame.eye_poses[1], face.normals, uvs, eye);
+        mesh(Mesh::eye_left, face.positions, part(2), frame.eye_poses[0], face.normals, uvs, m_eyes[0].import(graph));
+        mesh(Mesh::eye_right, face.positions, part(3), frame.eye_poses[1], face.normals, uvs, m_eyes[1].import(graph));
         mesh(Mesh::lashes, face.positions, part(4), head, face.normals, uvs, m_lashes.import(graph));
         mesh(Mesh::hair, gpu_run::upload(graph, "synth.hair.positions", frame.hair_positions),
              graph.import_buffer("synth.hair.triangles", m_hair_triangles), glm::dmat4(1.0),

@@ -72,7 +72,8 @@ private:
     gpu::Buffer m_atlas_uvs, m_lighting, m_hair_triangles, m_hair_uvs, m_body_triangles, m_body_uvs, m_background_positions,
         m_background_triangles, m_background_uvs;
     std::array<gpu::Buffer, k_part_count> m_part_triangles;
-    raster::Texture m_skin, m_mouth, m_eye, m_lashes, m_body, m_background;
+    raster::Texture m_skin, m_mouth, m_lashes, m_body, m_background;
+    std::array<raster::Texture, 2> m_eyes;  // [left, right]: each eyeball its own texture (textures.h)
     std::array<uint32_t, k_mesh_count> m_offsets{}, m_counts{};
     graph::Profile m_profile;
 };

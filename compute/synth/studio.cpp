@@ -77,8 +77,8 @@ io::TriangleMesh actor_mesh(const ActorGeometry& g, const ActorTextures& texture
             mesh.triangles.push_back(out);
         }
     };
-    const std::array<const Image<glm::u8vec4>*, k_part_count> part_textures = {&textures.skin, &textures.mouth, &textures.eye,
-                                                                               &textures.eye, &textures.lashes};
+    const std::array<const Image<glm::u8vec4>*, k_part_count> part_textures = {&textures.skin, &textures.mouth, &textures.eyes[0],
+                                                                               &textures.eyes[1], &textures.lashes};
     for (size_t p = 0; p < k_part_count; ++p) {
         const glm::dmat4 pose = p == size_t(Part::eye_left) ? frame.eye_poses[0]
                                 : p == size_t(Part::eye_right) ? frame.eye_poses[1] : frame.bones.head;
@@ -198,11 +198,7 @@ Result<StudioReport> write_synthetic_sequence(gpu::Context& context, const face:
         auto t = Clock::now();
         frame.bones = bone_poses(state, geometry.skeleton);
         const glm::dmat3 gaze = gaze_rotation(state.gaze_yaw_deg, state.gaze_pitch_deg);
-        for (size_t e = 0; e < 2; ++e) {
-            const glm::dvec3 c = geometry.eyes[e].centre;
-            frame.eye_poses[e] = frame.bones.head * glm::translate(glm::dmat4(1.0), c) * glm::dmat4(gaze) *
-                                 glm::dmat4(geometry.eyes[e].to_forward) * glm::translate(glm::dmat4(1.0), -c);
-        }
+        for (size_t e = 0; e < 2; ++e) frame.eye_poses[e] = eye_pose(geometry.eyes[e], frame.bones.head, gaze);
         if (state.actor) {
             pose_hair(geometry.hair, face, state.expression, frame.bones.head, frame.hair_positions, frame.hair_normals);
             pose_body(geometry.body, face, state.expression, frame.bones, frame.body_positions, frame.body_normals);

@@ -228,13 +228,16 @@ ActorTextures paint_textures(const Actor& actor, const ActorGeometry& g, const P
         dilate(out.mouth, covered, 6, glm::u8vec4(150, 70, 70, 255));
     }
     // Eyes: sclera, iris with radial fibres and a dark limbus, pupil, by the angle from the axis.
-    {
-        out.eye = Image<glm::u8vec4>(512 / s, 512 / s);
-        std::vector<uint8_t> covered(out.eye.pixels.size(), 0);
-        const EyeRig& eye = g.eyes[0];
+    // One texture per eye, each painted from its own eyeball's shell and rig: the two share ICT's
+    // UV layout, but their axes diverge, so one eye's texture would put the other's iris off axis.
+    for (int e = 0; e < 2; ++e) {
+        Image<glm::u8vec4>& image = out.eyes[size_t(e)];
+        image = Image<glm::u8vec4>(512 / s, 512 / s);
+        std::vector<uint8_t> covered(image.pixels.size(), 0);
+        const EyeRig& eye = g.eyes[size_t(e)];
         const glm::dvec3 side = glm::normalize(glm::cross(eye.axis, glm::dvec3(0, 1, 0)));
         const glm::dvec3 up = glm::cross(side, eye.axis);
-        paint_triangles(out.eye, covered, g.parts[size_t(Part::eye_left)], g.atlas_uvs, rest,
+        paint_triangles(image, covered, g.parts[size_t(e == 0 ? Part::eye_left : Part::eye_right)], g.atlas_uvs, rest,
                         [&](const glm::dvec3& p, uint32_t) -> glm::dvec3 {
                             const glm::dvec3 d = glm::normalize(p - eye.centre);
                             const double angle = std::acos(std::clamp(glm::dot(d, eye.axis), -1.0, 1.0)) * 180.0 / M_PI;
@@ -249,7 +252,7 @@ ActorTextures paint_textures(const Actor& actor, const ActorGeometry& g, const P
                             glm::dvec3 c = glm::mix(iris, sclera, smoothstep(actor.eyes.iris_radius_deg - 1.0, actor.eyes.iris_radius_deg + 1.0, angle));
                             return glm::mix(pupil, c, smoothstep(actor.eyes.pupil_radius_deg - 1.0, actor.eyes.pupil_radius_deg + 1.0, angle));
                         });
-        dilate(out.eye, covered, 8, glm::u8vec4(200, 195, 185, 255));
+        dilate(image, covered, 8, glm::u8vec4(200, 195, 185, 255));
     }
     out.lashes = Image<glm::u8vec4>(8, 8, to_texel(actor.hair.colour * 0.6));
 

@@ -7,6 +7,8 @@
 // pupil by the angle from each eyeball's optical axis, hair where the hairline model says.
 // Texels no triangle covers are filled from their neighbours (a few dilation steps) so bilinear
 // filtering at UV island borders never blends in unpainted texels.
+#include <array>
+
 #include <glm/glm.hpp>
 #include <glm/gtc/type_precision.hpp>
 
@@ -19,7 +21,7 @@ namespace headon::synth {
 struct ActorTextures {
     Image<glm::u8vec4> skin;        // Part::skin, also the hair shell (its UVs are the skin's)
     Image<glm::u8vec4> mouth;       // gums, tongue, teeth
-    Image<glm::u8vec4> eye;         // both eyeballs (their UVs coincide)
+    std::array<Image<glm::u8vec4>, 2> eyes;  // [left, right] eyeball shells, each from its own rig
     Image<glm::u8vec4> lashes;
     Image<glm::u8vec4> body;        // skin of the lower neck, the clothing
     Image<glm::u8vec4> background;
