@@ -56,7 +56,7 @@ struct EyeRig {
     glm::dvec3 centre{};      // head frame, rest
     double radius = 0;
     glm::dvec3 pupil_rest{};  // the cornea apex on the rest optical axis
-    glm::dvec3 axis{};        // unit, rest optical axis: ICT's eyes diverge by ~12° from −z
+    glm::dvec3 axis{};        // unit, rest optical axis through the cornea: ICT's eyes diverge, ~7° outward of −z each
     // Turns `axis` onto −z about the centre, so that gaze (0, 0) looks straight ahead with both eyes:
     // eye pose = head · T(centre) · gaze_rotation · to_forward · T(−centre).
     glm::dmat3 to_forward{1.0};
