@@ -108,6 +108,8 @@ TEST_F(SynthEyes, WhiteScleraBesideTheIrisAndThePupilWhereTheTruthSays) {
                         weight += w;
                     }
                 ASSERT_GT(weight, 0.0) << "seed " << seed << " eye " << e << " yaw " << yaw << ": no pupil darker than the iris";
+                const glm::ivec2 at = view.pixel(truth);
+                EXPECT_LT(view.luma(at.x, at.y), 0.5 * iris_luma) << "seed " << seed << " eye " << e << " yaw " << yaw << ": the truth's pupil is not dark";
                 const glm::dvec2 centre = sum / weight;
                 const double offset = glm::length(centre - truth);
                 std::printf("seed %llu eye %zu yaw %+5.1f: truth (%.2f, %.2f), rendered pupil centre offset (%+.2f, %+.2f) px; iris luma %.3f\n",
