@@ -6,8 +6,10 @@
 // (the studio renders it): measured once on the held-out studio actors 7 and 8 — never on the seeds
 // 1–5 the figures are reported for — from groundtruth/actor.json's eyeball spheres and pupils at rest
 // against landmarks_3d's corners in the head frame (docs/accuracy.md "Gaze and blinks"):
-// radius 0.58–0.62 W, rest pupil 0.04–0.07 W toward the temple, 0.10–0.13 W above and 0.22–0.25 W
-// in front of the corners' midpoint; open eyes 0.34–0.37 W between the lids.
+// radius 0.58–0.62 W, rest pupil 0.01–0.03 W toward the temple, 0.08–0.11 W above and 0.27–0.31 W
+// in front of the corners' midpoint (means 0.022, 0.094, 0.296 over the four eyes); open eyes
+// 0.34–0.37 W between the lids. (Re-measured after the studio's eye fix, which draws the eyeball's
+// outer shell and puts the rest pupil on its cornea apex; before it: 0.060, 0.110, 0.238.)
 #include <glm/ext/vector_double3.hpp>
 
 namespace headon::gaze {
@@ -23,7 +25,7 @@ struct GazeParams {
     double min_score = 0.02;        // ring − disc luma below this: no pupil found (weight 0)
     // Eye model (head frame, × W).
     double eyeball_radius = 0.60;
-    glm::dvec3 pupil_rest{0.060, -0.110, -0.238};  // x toward the temple (mirrored per eye), y down, z forward is −
+    glm::dvec3 pupil_rest{0.022, -0.094, -0.296};  // x toward the temple (mirrored per eye), y down, z forward is −
     // Blinks.
     double open_ratio_prior = 0.35;  // lid distance / W of an open eye until the window has frames
     double open_darkness_prior = 0.35;  // iris disc luma / skin around of an open eye, until the window has frames

@@ -1,14 +1,16 @@
 # Source tracking (issue 11), included from e2e.cmake after gaze.cmake and eyes.cmake: `headon track`
 # on the gaze tests' synthetic performance (actor 6, none of the reported seeds 1–5), 30 frames
 # (the torso proxy takes the first 20), dlib's landmarks as a live source would have them. Bounds:
-# see below, from docs/accuracy.md "Face tracking"; then bad input.
+# the issue's bars (head rotation ≤ 1.5°, translation ≤ 5 mm, expression MAE ≤ 0.08, no lost frame),
+# which seeds 1–5 meet over 90 frames (docs/accuracy.md "Face tracking": 0.44–1.02°, 0.21–2.22 mm,
+# 0.031–0.067); actor 6 here measured 1.24° / 2.66 mm / 0.023 over these 30 frames. Then bad input.
 set(TRACK_OUT ${E2E_OUT}/track)
 file(MAKE_DIRECTORY ${TRACK_OUT})
 headon_e2e(track_synth
   COMMAND ${HEADON_TOOL} track --sequence ${GAZE_SYNTH}/perf --frames 30 --groundtruth --face-model ${E2E_OUT}/face_model.glb
           --out ${TRACK_OUT}/perf.jsonl --json ${TRACK_OUT}/perf.json
   JSON ${TRACK_OUT}/perf.json
-  CHECKS "frames>=30;lost_frames<=0;head_rot_median_deg<=TRACK_ROT;head_trans_median_mm<=TRACK_TRANS;expr_mae<=TRACK_EXPR;torso_frames>=9")
+  CHECKS "frames>=30;lost_frames<=0;head_rot_median_deg<=1.5;head_trans_median_mm<=5;expr_mae<=0.08;torso_frames>=9")
 set_tests_properties(e2e.track_synth PROPERTIES FIXTURES_REQUIRED "gaze_synth;face_model")
 # A sequence with no face (the studio's empty scene): every frame marked lost, no crash, exit 0.
 headon_e2e(track_no_face
