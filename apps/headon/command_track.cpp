@@ -12,6 +12,7 @@
 #include "apps/headon/gpu_setup.h"
 #include "apps/headon/progress.h"
 #include "compute/body/pose_fit.h"
+#include "compute/facetrack/rig_motion.h"
 #include "compute/facetrack/source_tracker.h"
 #include "compute/facetrack/track_eval.h"
 #include "compute/landmarks/dlib_landmarks.h"
@@ -39,8 +40,8 @@ void print_track_help() {
         "  --sequence DIR        an RGB-D sequence folder (registered colour and depth)\n"
         "  --out FILE.jsonl      per-frame parameters, one JSON object per line (docs/formats.md,\n"
         "                        \"Tracking output\"); with --rig, lines `headon render --params` reads\n"
-        "  --rig RIGDIR          a target rig: the tracked motions (relative to the first frames) as its\n"
-        "                        joint rotations, the gaze as its gaze classes\n"
+        "  --rig RIGDIR          a target rig: its face placed where the tracked head is, the body\n"
+        "                        following the tracked torso, as its joint rotations; the gaze as its classes\n"
         "  --landmarks dlib|truth   where the 68 landmarks come from (default dlib; truth: the\n"
         "                        sequence's ground truth, to separate landmark from tracking error)\n"
         "  --frames N            only the first N frames\n"
@@ -121,10 +122,14 @@ int run_track(Args& args) {
         return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
                     ": colour and depth are not one camera (registering them first is not built yet)");
     std::optional<io::RigBundle> rig;
+    std::optional<facetrack::RigMotion> rig_motion;
     if (rig_dir) {
         auto opened = io::open_rig_bundle(*rig_dir);
         if (!opened) return fail(opened.error().reason);
         rig = std::move(*opened);
+        auto motion = facetrack::RigMotion::create(*rig);
+        if (!motion) return fail(motion.error().reason);
+        rig_motion = *motion;
     }
     auto model = load_or_convert_face_model(face_model_path, ict, "track");
     if (!model) return fail(model.error().reason);
@@ -164,7 +169,7 @@ int run_track(Args& args) {
     std::ostringstream lines;
     Progress progress("headon track: frame", frames);
     double wall_sum = 0, face_gpu_sum = 0;
-    std::optional<glm::dmat4> head_reference;  // the first tracked head pose: the motions are relative to it
+    bool face_seen = false;
     for (size_t f = 0; f < frames; ++f) {
         auto frame = io::read_frame(*sequence, f);
         if (!frame) return fail(frame.error().reason);
@@ -180,17 +185,19 @@ int run_track(Args& args) {
         wall_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         face_gpu_sum += result->face.gpu_ms;
 
-        if (result->face.tracked && !head_reference) head_reference = result->face.model_to_camera;
         vbr::FrameParams p;
         p.frame = f;
         p.timestamp_us = sequence->frames[f].timestamp_us;
         p.pose.expression = result->face.expression;
         if (rig) {
-            const glm::dmat4 torso_motion = result->torso ? result->torso->camera_from_rest : glm::dmat4(1.0);
-            const glm::dmat4 head_motion =
-                head_reference ? result->face.model_to_camera * glm::inverse(*head_reference) : glm::dmat4(1.0);
+            std::optional<glm::dmat4> torso;
+            if (result->torso && !result->torso->lost) torso = result->torso->camera_from_rest;
+            // Until the face is first found the rig stays at its rest.
+            face_seen = face_seen || result->face.tracked;
+            const facetrack::RigMotion::PartMotions motion =
+                face_seen ? rig_motion->next(result->face.model_to_camera, torso) : facetrack::RigMotion::PartMotions{};
             const std::vector<double> expression = p.pose.expression;
-            p.pose = body::fit_pose(rig->mesh.skeleton, torso_motion, head_motion).pose;
+            p.pose = body::fit_pose(rig->mesh.skeleton, motion.torso, motion.head).pose;
             p.pose.expression = expression;
             if (result->gaze && result->gaze->closed) p.eyes_closed = true;
             else if (result->gaze && result->gaze->valid) p.gaze_class = result->gaze->gaze_class;
