@@ -22,3 +22,13 @@ headon_e2e(track_bad_landmarks EXPECT_FAIL 2 EXPECT_OUTPUT "--landmarks must be 
   COMMAND ${HEADON_TOOL} track --sequence ${GAZE_SYNTH}/perf --landmarks tracker)
 headon_e2e(track_not_a_sequence EXPECT_FAIL 1 EXPECT_OUTPUT "headon track: .*nowhere"
   COMMAND ${HEADON_TOOL} track --sequence ${TRACK_OUT}/nowhere)
+# Tracked lines drive a rig: `headon track --rig` writes what `headon render --params` reads (the
+# render tests' actor 4 performance, tracked, drives the calibrate tests' rig of the same actor).
+add_test(NAME e2e.track_setup_rig_params
+         COMMAND ${HEADON_TOOL} track --sequence ${RENDER_OUT}/performance --frames 4 --rig ${CALIB_OUT}/rig
+                 --face-model ${E2E_OUT}/face_model.glb --out ${TRACK_OUT}/rig_params.jsonl)
+set_tests_properties(e2e.track_setup_rig_params PROPERTIES FIXTURES_REQUIRED "calibrated_rig;render_performance;face_model"
+                     FIXTURES_SETUP track_rig_params)
+headon_e2e(track_drives_render EXPECT_OUTPUT "rendered 4 frames \\(video-based\\)"
+  COMMAND ${HEADON_TOOL} render --rig ${CALIB_OUT}/rig --params ${TRACK_OUT}/rig_params.jsonl --out ${TRACK_OUT}/driven)
+set_tests_properties(e2e.track_drives_render PROPERTIES FIXTURES_REQUIRED "calibrated_rig;track_rig_params")
