@@ -170,9 +170,33 @@ int run_track(Args& args) {
     Progress progress("headon track: frame", frames);
     double wall_sum = 0, face_gpu_sum = 0;
     bool face_seen = false;
+    size_t unreadable = 0;
+    vbr::FrameParams last_params;  // repeated for an unreadable frame
+    last_params.pose.expression.assign(model->expression_count, 0.0);
     for (size_t f = 0; f < frames; ++f) {
         auto frame = io::read_frame(*sequence, f);
-        if (!frame) return fail(frame.error().reason);
+        if (!frame) {
+            // A corrupt frame mid-way loses that frame only: it is marked lost (its line repeats the
+            // last parameters with the reason), the track goes on, and the exit status says so.
+            progress.end_line();
+            std::fprintf(stderr, "headon track: %s: the frame is marked lost\n", frame.error().reason.c_str());
+            ++unreadable;
+            facetrack::SourceFrame lost;
+            lost.face.tracked = false;
+            lost.face.lost_reason = frame.error().reason;
+            last_params.frame = f;
+            last_params.timestamp_us = sequence->frames[f].timestamp_us;
+            nlohmann::ordered_json line = vbr::render_params_json(last_params);
+            if (!rig) {
+                line.erase("torso");
+                line.erase("neck");
+                line.erase("head");
+            }
+            line["tracking"] = {{"face_tracked", false}, {"frame_error", frame.error().reason}};
+            lines << line.dump() << '\n';
+            tracked.push_back(std::move(lost));
+            continue;
+        }
         const auto start = std::chrono::steady_clock::now();
         std::optional<landmarks::LandmarkPoints> points;
         if (landmark_tracker) {
@@ -202,6 +226,7 @@ int run_track(Args& args) {
             if (result->gaze && result->gaze->closed) p.eyes_closed = true;
             else if (result->gaze && result->gaze->valid) p.gaze_class = result->gaze->gaze_class;
         }
+        last_params = p;
         nlohmann::ordered_json line = vbr::render_params_json(p);
         if (!rig) {  // no skeleton to express the motions on: the tracker's fields only
             line.erase("torso");
@@ -269,8 +294,11 @@ int run_track(Args& args) {
     }
     std::printf("%.1f ms per frame (face GPU %.1f ms)\n", report["ms_per_frame"].get<double>(),
                 report["face_gpu_ms_per_frame"].get<double>());
+    report["unreadable_frames"] = unreadable;
     if (json_path)
         if (auto ok = io::write_file_atomic(*json_path, report.dump(2) + "\n"); !ok) return fail(ok.error().reason);
+    if (unreadable) return fail(std::to_string(unreadable) + " of " + std::to_string(frames) +
+                                " frames could not be read (marked lost; the output holds every frame)");
     return 0;
 }
 

@@ -32,3 +32,14 @@ set_tests_properties(e2e.track_setup_rig_params PROPERTIES FIXTURES_REQUIRED "ca
 headon_e2e(track_drives_render EXPECT_OUTPUT "rendered 4 frames \\(video-based\\)"
   COMMAND ${HEADON_TOOL} render --rig ${CALIB_OUT}/rig --params ${TRACK_OUT}/rig_params.jsonl --out ${TRACK_OUT}/driven)
 set_tests_properties(e2e.track_drives_render PROPERTIES FIXTURES_REQUIRED "calibrated_rig;track_rig_params")
+# A corrupt frame mid-way (frame 2's colour cut to 2000 bytes): that frame marked lost, the others
+# tracked, every line and the report written, exit 1 naming the file.
+add_test(NAME e2e.track_setup_corrupt
+         COMMAND ${CMAKE_COMMAND} -DSOURCE=${GAZE_SYNTH}/perf -DOUT=${TRACK_OUT}/corrupt -DFILE=color/000002.png
+                 -DBYTES=2000 -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/eyes_truncate_frame.cmake)
+set_tests_properties(e2e.track_setup_corrupt PROPERTIES FIXTURES_REQUIRED gaze_synth FIXTURES_SETUP track_corrupt)
+headon_e2e(track_corrupt_frame EXPECT_FAIL 1 EXPECT_OUTPUT "000002.png.*the frame is marked lost"
+  COMMAND ${HEADON_TOOL} track --sequence ${TRACK_OUT}/corrupt --frames 5 --groundtruth --face-model ${E2E_OUT}/face_model.glb
+          --out ${TRACK_OUT}/corrupt.jsonl --json ${TRACK_OUT}/corrupt.json
+  JSON ${TRACK_OUT}/corrupt.json CHECKS "frames>=5;unreadable_frames==1;lost_frames==1")
+set_tests_properties(e2e.track_corrupt_frame PROPERTIES FIXTURES_REQUIRED "track_corrupt;face_model")
