@@ -1,8 +1,9 @@
 #pragma once
 // The per-frame face tracker of issue 11 item 1, RGB-D mode: analysis by synthesis with the face
-// model against the frame's depth (point-to-point and point-to-plane, projective matches) and the
-// frame's 68 landmarks lifted to 3-D by the depth (the sparse term), solved by data-parallel
-// Levenberg–Marquardt on the GPU (track_passes.h), one frame graph and one submission per frame.
+// model against the frame's depth (point-to-plane with a weak point-to-point term, projective
+// matches) and the frame's 68 landmarks lifted to 3-D by the depth (the sparse term, weighted in the
+// start stages only by default: track_params.h says why), solved by data-parallel Levenberg–Marquardt
+// on the GPU (track_passes.h), one frame graph and one submission per frame.
 //
 // Unknowns per frame: the rigid head pose and the 53 expression weights (bounded to [0, 1]). The
 // identity is estimated over the first `identity_frames` tracked frames — free in the same solve,
