@@ -120,45 +120,23 @@ std::vector<float> pack_coefficients(const FaceModel& model, std::span<const flo
     return out;
 }
 
-BufferHandle add_blendshapes(graph::FrameGraph& graph, const FaceModelBuffers& model, BufferHandle coefficients,
-                             BufferHandle into) {
-    shader::BlendshapePush push{};
-    push.vertex_count = model.vertex_count;
-    const gpu::ComputePipeline* pipeline =
-        graph.compute_pipeline(storage_buffers_pipeline("face/blendshapes", 5, sizeof(push)));
-    struct Data {
-        BufferHandle neutral, deltas, coefficients, scales, out;
-    };
-    return graph
-        .add_pass<Data>(
-            "face.blendshapes", PassKind::compute,
-            [&](PassBuilder& b, Data& d) {
-                d.neutral = b.read(model.neutral);
-                d.deltas = b.read(model.deltas);
-                d.coefficients = b.read(coefficients);
-                d.scales = b.read(model.scales);
-                d.out = write_output(b, into, VkDeviceSize(model.vertex_count) * 16, "face.positions");
-            },
-            [pipeline, push](const Data& d, PassContext& ctx) {
-                ctx.dispatch(pipeline, {d.neutral, d.deltas, d.coefficients, d.scales, d.out}, push,
-                             groups_for(push.vertex_count));
-            })
-        .out;
-}
+namespace {
 
-BufferHandle add_blendshapes_window(graph::FrameGraph& graph, const FaceModelBuffers& model, BufferHandle base,
-                                    BufferHandle coefficients, uint32_t first_group, BufferHandle into) {
+// face/blendshapes and face/blendshapes_window: the same bindings, `base` the neutral mesh or the
+// window's base mesh.
+BufferHandle add_blendshape_pass(graph::FrameGraph& graph, const FaceModelBuffers& model, const char* shader,
+                                 const char* name, BufferHandle base, BufferHandle coefficients, uint32_t first_group,
+                                 BufferHandle into) {
     shader::BlendshapePush push{};
     push.vertex_count = model.vertex_count;
     push.first_group = first_group;
-    const gpu::ComputePipeline* pipeline =
-        graph.compute_pipeline(storage_buffers_pipeline("face/blendshapes_window", 5, sizeof(push)));
+    const gpu::ComputePipeline* pipeline = graph.compute_pipeline(storage_buffers_pipeline(shader, 5, sizeof(push)));
     struct Data {
         BufferHandle base, deltas, coefficients, scales, out;
     };
     return graph
         .add_pass<Data>(
-            "face.blendshapes_window", PassKind::compute,
+            name, PassKind::compute,
             [&](PassBuilder& b, Data& d) {
                 d.base = b.read(base);
                 d.deltas = b.read(model.deltas);
@@ -171,6 +149,19 @@ BufferHandle add_blendshapes_window(graph::FrameGraph& graph, const FaceModelBuf
                              groups_for(push.vertex_count));
             })
         .out;
+}
+
+}  // namespace
+
+BufferHandle add_blendshapes(graph::FrameGraph& graph, const FaceModelBuffers& model, BufferHandle coefficients,
+                             BufferHandle into) {
+    return add_blendshape_pass(graph, model, "face/blendshapes", "face.blendshapes", model.neutral, coefficients, 0, into);
+}
+
+BufferHandle add_blendshapes_window(graph::FrameGraph& graph, const FaceModelBuffers& model, BufferHandle base,
+                                    BufferHandle coefficients, uint32_t first_group, BufferHandle into) {
+    return add_blendshape_pass(graph, model, "face/blendshapes_window", "face.blendshapes_window", base, coefficients,
+                               first_group, into);
 }
 
 BufferHandle add_triangle_normals(graph::FrameGraph& graph, const FaceModelBuffers& model, BufferHandle positions) {

@@ -61,11 +61,8 @@ shader::ClosestPointPush closest_point_push(const FitProblem& problem, const Fit
     push.landmark_count = problem.landmark_count();
     push.max_distance_m = stage.max_distance_m;
     push.min_normal_cos = std::cos(stage.max_normal_angle_deg * float(M_PI) / 180.0f);
-    // Per dense constraint, normalised by their number: the dense term weighs the same whatever
-    // the model's resolution.
-    const float per_constraint = problem.dense_count ? 1000.0f / float(problem.dense_count) : 0.0f;
-    push.point_weight = stage.point_weight * k_per_mm2 * per_constraint;
-    push.plane_weight = stage.plane_weight * k_per_mm2 * per_constraint;
+    push.point_weight = dense_constraint_weight(stage.point_weight, problem.dense_count);
+    push.plane_weight = dense_constraint_weight(stage.plane_weight, problem.dense_count);
     push.robust_scale_m = stage.robust_scale_m;
     return push;
 }

@@ -58,6 +58,13 @@ shader::FitSolvePush solve_push(const face::FaceModel& model, const FaceFitParam
 // Weights per mm² in the parameters, per m² in the kernels (residuals are in metres).
 constexpr float k_per_mm2 = 1e6f;
 
+// A dense constraint's weight in the kernels' units for a weight per mm² in the parameters, normalised
+// by their number so that the dense term weighs the same whatever the model's resolution (1000 per
+// mm² of RMS residual). Shared by the face fit and the tracker.
+inline float dense_constraint_weight(float per_mm2, uint32_t dense_count) {
+    return dense_count ? per_mm2 * k_per_mm2 * (1000.0f / float(dense_count)) : 0.0f;
+}
+
 // The single passes (suffix e.g. ".s0.i3").
 graph::BufferHandle add_closest_points(graph::FrameGraph& graph, const FitProblemBuffers& problem,
                                        graph::BufferHandle state, const face::FaceMesh& mesh,

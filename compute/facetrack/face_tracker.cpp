@@ -73,6 +73,13 @@ Result<std::unique_ptr<FaceTracker>> FaceTracker::create(gpu::Context& context, 
     t->m_dense = track_dense_vertices(model, params);
     for (size_t l = k_first_lifted; l < model.landmarks.multi_pie_68.size(); ++l)
         t->m_landmark_vertices.push_back(model.landmarks.multi_pie_68[l]);
+    // The constraints' vertices never change: uploaded with the first frame only.
+    std::vector<uint32_t> vertices = t->m_dense;
+    vertices.insert(vertices.end(), t->m_landmark_vertices.begin(), t->m_landmark_vertices.end());
+    auto buffer = passes::PersistentBuffer::create(context, vertices.size() * sizeof(uint32_t), "facetrack.constraint_vertices");
+    if (!buffer) return buffer.error();
+    buffer->set(vertices);
+    t->m_constraint_vertices = std::move(*buffer);
     t->m_coefficients = face::pack_coefficients(model, {}, {});
     return t;
 }
@@ -104,16 +111,20 @@ Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
     } else {
         lifted.assign(m_landmark_vertices.size(), glm::vec4(0.0f));
     }
-    auto finish_lost = [&](std::string reason) {
-        m_tracking = false;
-        out.tracked = false;
-        out.lost_reason = std::move(reason);
+    // The parameters the tracker holds (this frame's when tracked, else the last good ones).
+    auto finish = [&]() {
         out.model_to_camera = m_pose;
         out.identity.assign(m_coefficients.begin(), m_coefficients.begin() + m_model.identity_count);
         out.expression.assign(m_coefficients.begin() + m_model.identity_count,
                               m_coefficients.begin() + m_model.identity_count + m_model.expression_count);
         out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
         return out;
+    };
+    auto finish_lost = [&](std::string reason) {
+        m_tracking = false;
+        out.tracked = false;
+        out.lost_reason = std::move(reason);
+        return finish();
     };
 
     const bool restart = !m_tracking;
@@ -135,9 +146,7 @@ Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
     const face::FaceModelBuffers model_buffers = m_model_gpu.import(graph);
 
     TrackProblem problem;
-    std::vector<uint32_t> vertices = m_dense;
-    vertices.insert(vertices.end(), m_landmark_vertices.begin(), m_landmark_vertices.end());
-    problem.constraint_vertices = gpu_run::upload(graph, "facetrack.constraint_vertices", vertices);
+    problem.constraint_vertices = m_constraint_vertices->import(graph);
     problem.dense_count = uint32_t(m_dense.size());
     problem.landmark_count = uint32_t(m_landmark_vertices.size());
     problem.landmarks = lifted;
@@ -183,12 +192,7 @@ Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
     if (identity_free) ++m_identity_frames;
     out.tracked = true;
     out.energy = state.accepted_energy;
-    out.model_to_camera = m_pose;
-    out.identity.assign(m_coefficients.begin(), m_coefficients.begin() + m_model.identity_count);
-    out.expression.assign(m_coefficients.begin() + m_model.identity_count,
-                          m_coefficients.begin() + m_model.identity_count + m_model.expression_count);
-    out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
-    return out;
+    return finish();
 }
 
 }  // namespace headon::facetrack

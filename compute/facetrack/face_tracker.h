@@ -22,6 +22,7 @@
 
 #include <glm/glm.hpp>
 
+#include "compute/common/persistent_buffer.h"
 #include "compute/face/blendshape_passes.h"
 #include "compute/facetrack/track_params.h"
 #include "compute/landmarks/face_landmarks.h"
@@ -73,6 +74,7 @@ private:
     FaceTrackParams m_params;
     graph::TransientPool m_pool;
     std::vector<uint32_t> m_dense, m_landmark_vertices;  // landmark vertices: iBUG 17–67 (the jaw contour is not a fixed point)
+    std::optional<passes::PersistentBuffer> m_constraint_vertices;  // m_dense, then m_landmark_vertices
     bool m_tracking = false;
     int m_identity_frames = 0;
     glm::dmat4 m_pose{1.0};

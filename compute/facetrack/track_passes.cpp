@@ -41,10 +41,8 @@ shader::TrackCorrespondencePush correspondence_push(const depth::PyramidLevel& l
     push.landmark_count = landmark_count;
     push.max_distance_m = stage.max_distance_m;
     push.min_normal_cos = cos_deg(stage.max_normal_angle_deg);
-    // As the face fit: the dense term weighs the same whatever the number of constraints.
-    const float per_constraint = dense_count ? 1000.0f / float(dense_count) : 0.0f;
-    push.point_weight = stage.point_weight * facefit::k_per_mm2 * per_constraint;
-    push.plane_weight = stage.plane_weight * facefit::k_per_mm2 * per_constraint;
+    push.point_weight = facefit::dense_constraint_weight(stage.point_weight, dense_count);
+    push.plane_weight = facefit::dense_constraint_weight(stage.plane_weight, dense_count);
     push.robust_scale_m = stage.robust_scale_m;
     push.min_facing_cos = params.min_facing_cos;
     return push;
