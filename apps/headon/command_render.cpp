@@ -52,7 +52,9 @@ void print_eval_help() {
         "                        ms_per_frame, per frame\n"
         "  --side-by-side PNG    ground truth | ours | baseline | error heat map, the worst and the median frame\n"
         "usage: headon eval gaze --sequence SEQDIR [--landmarks truth|dlib] [--head truth|none] [--rig RIGDIR] [--json FILE]\n"
-        "  gaze and blinks against a synthetic sequence's truth (headon eval gaze --help)");
+        "  gaze and blinks against a synthetic sequence's truth (headon eval gaze --help)\n"
+        "usage: headon eval reenact --rig RIGDIR --source SEQDIR [--groundtruth SEQDIR] [--json FILE]\n"
+        "  the reenactment: self (l2 against --groundtruth's frames) and cross (the output re-tracked) (--help)");
 }
 
 int fail(const char* command, const std::string& reason) {
@@ -132,12 +134,13 @@ int run_eval(Args& args) {
     const std::optional<std::string> what = args.positional();
     if (what && *what == "gaze") return run_eval_gaze(args);  // command_eval_gaze.cpp
     if (what && *what == "torso") return run_eval_torso(args);
+    if (what && *what == "reenact") return run_eval_reenact(args);  // command_eval_reenact.cpp
     if (args.flag("--help") || !what) {
         print_eval_help();
         return what ? 0 : 2;
     }
     if (*what != "render") {
-        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render, gaze, torso)\n", headon::quoted(fs::path(*what)).c_str());
+        std::fprintf(stderr, "headon eval: unknown evaluation %s (known: render, gaze, torso, reenact)\n", headon::quoted(fs::path(*what)).c_str());
         return 2;
     }
     auto rig_dir = args.value("--rig");

@@ -11,12 +11,11 @@
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
 #include "apps/headon/progress.h"
-#include "compute/body/pose_fit.h"
-#include "compute/facetrack/rig_motion.h"
 #include "compute/facetrack/source_tracker.h"
 #include "compute/facetrack/track_eval.h"
 #include "compute/landmarks/dlib_landmarks.h"
 #include "compute/landmarks/landmark_tracker.h"
+#include "compute/reenact/motion_transfer.h"
 #include "compute/vbr/render_params.h"
 #include "engine/io/atomic_file.h"
 #include "engine/io/rig_bundle.h"
@@ -122,14 +121,15 @@ int run_track(Args& args) {
         return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
                     ": colour and depth are not one camera (registering them first is not built yet)");
     std::optional<io::RigBundle> rig;
-    std::optional<facetrack::RigMotion> rig_motion;
+    // The rig's face placed on the source's head (compute/reenact/motion_transfer.h, "source_aligned").
+    std::optional<reenact::MotionTransfer> transfer;
     if (rig_dir) {
         auto opened = io::open_rig_bundle(*rig_dir);
         if (!opened) return fail(opened.error().reason);
         rig = std::move(*opened);
-        auto motion = facetrack::RigMotion::create(*rig);
-        if (!motion) return fail(motion.error().reason);
-        rig_motion = *motion;
+        auto made = reenact::MotionTransfer::create(*rig, reenact::TransferReference::source_aligned);
+        if (!made) return fail(made.error().reason);
+        transfer = std::move(*made);
     }
     auto model = load_or_convert_face_model(face_model_path, ict, "track");
     if (!model) return fail(model.error().reason);
@@ -169,7 +169,6 @@ int run_track(Args& args) {
     std::ostringstream lines;
     Progress progress("headon track: frame", frames);
     double wall_sum = 0, face_gpu_sum = 0;
-    bool face_seen = false;
     size_t unreadable = 0;
     vbr::FrameParams last_params;  // repeated for an unreadable frame
     last_params.pose.expression.assign(model->expression_count, 0.0);
@@ -214,15 +213,13 @@ int run_track(Args& args) {
         p.timestamp_us = sequence->frames[f].timestamp_us;
         p.pose.expression = result->face.expression;
         if (rig) {
-            std::optional<glm::dmat4> torso;
-            if (result->torso && !result->torso->lost) torso = result->torso->camera_from_rest;
+            reenact::SourceMotion motion{.face_tracked = result->face.tracked,
+                                         .head_to_camera = result->face.model_to_camera,
+                                         .expression = result->face.expression};
+            if (result->torso && !result->torso->lost) motion.torso_from_rest = result->torso->camera_from_rest;
             // Until the face is first found the rig stays at its rest.
-            face_seen = face_seen || result->face.tracked;
-            const facetrack::RigMotion::PartMotions motion =
-                face_seen ? rig_motion->next(result->face.model_to_camera, torso) : facetrack::RigMotion::PartMotions{};
-            const std::vector<double> expression = p.pose.expression;
-            p.pose = body::fit_pose(rig->mesh.skeleton, motion.torso, motion.head).pose;
-            p.pose.expression = expression;
+            p.pose = transfer->next(motion).pose;
+            p.pose.expression = result->face.expression;
             if (result->gaze && result->gaze->closed) p.eyes_closed = true;
             else if (result->gaze && result->gaze->valid) p.gaze_class = result->gaze->gaze_class;
         }

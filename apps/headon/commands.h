@@ -81,6 +81,8 @@ int run_eval_gaze(Args& args);  // `eval gaze`: gaze and blinks against the stud
 int run_eval_torso(Args& args); // `eval torso`: the source's torso tracker against the truth (issue 11, item 2)
 int run_params(Args& args);     // the studio's ground truth → render parameters (issue 10, item 3)
 int run_track(Args& args);      // source tracking (issue 11): face pose and expression per frame
+int run_reenact(Args& args);
+int run_eval_reenact(Args& args);  // `eval reenact`: self- and cross-reenactment measured (issue 12 item 5)    // reenactment (issue 12): the rig's target does what the source does
 void print_capture_devices();
 
 }  // namespace headon::cli

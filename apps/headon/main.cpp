@@ -35,8 +35,10 @@ void print_usage() {
         "  eval render --rig RIGDIR --groundtruth SEQDIR   self-reenactment against a synthetic actor's frames\n"
         "  eval gaze --sequence SEQDIR [--landmarks truth|dlib]   gaze and blinks against the studio's truth\n"
         "  eval torso --sequence SEQDIR [--neck truth|dlib]   the source's torso track against the truth\n"
+        "  eval reenact --rig RIGDIR --source SEQDIR [--groundtruth SEQDIR]   the reenactment: self l2, output re-tracked\n"
         "  params --groundtruth SEQDIR --rig RIGDIR --out FILE.jsonl   the studio's truth as render parameters\n"
         "  track --sequence DIR [--out FILE.jsonl] [--groundtruth]   source tracking (see `headon track --help`)\n"
+        "  reenact --rig RIGDIR --source DIR --out OUT.mp4 [--side-by-side] [--picture PNG]   the target does what the source does\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -72,6 +74,7 @@ int main(int argc, char** argv) {
     if (command == "eval") return headon::cli::run_eval(args);
     if (command == "params") return headon::cli::run_params(args);
     if (command == "track") return headon::cli::run_track(args);
+    if (command == "reenact") return headon::cli::run_reenact(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;

@@ -1,5 +1,7 @@
 #include "compute/vbr/renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include "compute/raster/raster_passes.h"
@@ -129,7 +131,7 @@ Result<std::array<graph::BufferHandle, part_count>> Renderer::import_keyframes(g
 }
 
 Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode,
-                                       bool with_field) {
+                                       bool with_field, bool with_depth) {
     const ImageSize size{uint32_t(m_rig.colour.width), uint32_t(m_rig.colour.height)};
     graph::FrameGraph graph(m_context, &pool);
     const body::DeformedBuffers deformed = m_deform.add_deformation(graph, pose);
@@ -181,10 +183,23 @@ Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::R
         words.resize(bytes / sizeof(uint32_t));
         std::memcpy(words.data(), data, words.size() * sizeof(uint32_t));
     });
+    std::vector<float> depth_buffer;  // reversed, infinite: near / Z (raster_passes.h), 0 where empty
+    if (with_depth)
+        graph.add_readback("vbr.depth.readback", graph.copy_image_to_new_buffer("vbr.depth.copy", targets.depth_buffer),
+                           [&depth_buffer](const std::byte* data, size_t bytes) {
+                               depth_buffer.resize(bytes / sizeof(float));
+                               std::memcpy(depth_buffer.data(), data, depth_buffer.size() * sizeof(float));
+                           });
     if (auto ok = graph.compile(); !ok) return make_error("render: " + ok.error().reason);
     if (auto ok = graph.execute(); !ok) return make_error("render: " + ok.error().reason);
     frame.colour = Image<glm::u8vec3>(int(size.width), int(size.height));
     for (size_t i = 0; i < words.size() && i < frame.colour.pixels.size(); ++i) frame.colour.pixels[i] = unpack_rgb(words[i]);
+    if (with_depth) {
+        const float near_m = raster::RasterView{}.near_m;
+        frame.depth_mm = Image<uint16_t>(int(size.width), int(size.height));
+        for (size_t i = 0; i < depth_buffer.size() && i < frame.depth_mm.pixels.size(); ++i)
+            frame.depth_mm.pixels[i] = depth_buffer[i] > 0 ? uint16_t(std::min(65535.0f, std::round(1000.0f * near_m / depth_buffer[i]))) : 0;
+    }
     frame.profile = graph.profile();
     return frame;
 }

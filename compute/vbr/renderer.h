@@ -37,6 +37,10 @@ struct RenderedFrame {
     // (vbr_passes.h layout) and the three keyframes the parts read (packed RGBA8, alpha in A).
     std::vector<glm::vec4> field;
     std::array<std::vector<uint32_t>, part_count> keyframe_words;
+    // Only when asked for: the deformed proxy's depth in the output camera, millimetres (0: not
+    // covered), as an RGB-D sensor at the output camera would see the target (re-tracking the
+    // output in `headon eval reenact`).
+    Image<uint16_t> depth_mm;
 };
 
 class Renderer {
@@ -48,7 +52,7 @@ public:
     // Errors: a keyframe that cannot be read (named), the mesh mode for a proxy without vertex
     // colours, the graph failing.
     Result<RenderedFrame> render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode,
-                                 bool with_field = false);
+                                 bool with_field = false, bool with_depth = false);
     const io::RigBundle& rig() const { return m_rig; }
 
 private:

@@ -5,7 +5,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "compute/facetrack/face_tracker.h"
-#include "compute/facetrack/rig_motion.h"
 #include "compute/facetrack/track_eval.h"
 #include "face_model_fixture.h"
 
@@ -77,41 +76,3 @@ TEST(FaceTrackEvaluation, MeasuresPoseAndExpressionErrorsAndCountsLostFrames) {
     EXPECT_GT(e.frames[1].landmark_px, 0.5);  // 2° about the model's origin moves the face by millimetres
 }
 
-// The rig's face placed where the tracked head is; the torso carried with it at its first tracked
-// frame, then by its own camera-space motion.
-TEST(FaceTrackRigMotion, PlacesTheTargetFaceAtTheSourceHeadAndCarriesTheTorso) {
-    io::RigBundle rig;
-    const glm::dmat4 face = glm::translate(glm::dmat4(1.0), glm::dvec3(0.02, -0.04, 0.8)) *
-                            glm::rotate(glm::dmat4(1.0), glm::radians(90.0), glm::dvec3(0, 1, 0));
-    nlohmann::json rows = nlohmann::json::array();
-    for (int r = 0; r < 4; ++r) rows.push_back({face[0][r], face[1][r], face[2][r], face[3][r]});
-    rig.info = {{"stages", {{"face_fit", {{"model_to_proxy", rows}}}}}};
-    auto motion = facetrack::RigMotion::create(rig);
-    ASSERT_TRUE(motion.ok()) << motion.error().reason;
-    const glm::dmat4 head0 = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.0, 0.75));
-    auto near = [](const glm::dmat4& a, const glm::dmat4& b) {
-        double d = 0;
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r) d = std::max(d, std::abs(a[c][r] - b[c][r]));
-        return d < 1e-12;
-    };
-    // No torso yet: the whole body goes with the head's placement.
-    const auto m0 = motion->next(head0, std::nullopt);
-    EXPECT_TRUE(near(m0.head * face, head0));
-    EXPECT_TRUE(near(m0.torso, m0.head));
-    // The first torso pose anchors it; a later torso motion D (camera space) moves it by D.
-    const glm::dmat4 t1 = glm::translate(glm::dmat4(1.0), glm::dvec3(0.01, 0.0, 0.0));
-    const auto m1 = motion->next(head0, t1);
-    EXPECT_TRUE(near(m1.torso, m1.head));
-    const glm::dmat4 d = glm::rotate(glm::dmat4(1.0), glm::radians(3.0), glm::dvec3(0, 1, 0));
-    const glm::dmat4 head2 = glm::rotate(head0, glm::radians(10.0), glm::dvec3(1, 0, 0));
-    const auto m2 = motion->next(head2, d * t1);
-    EXPECT_TRUE(near(m2.head * face, head2));
-    EXPECT_TRUE(near(m2.torso, d * m1.torso));
-    // A rig without the face fit's pose is refused, naming rig.json.
-    io::RigBundle bare;
-    bare.dir = "somewhere";
-    auto refused = facetrack::RigMotion::create(bare);
-    ASSERT_FALSE(refused.ok());
-    EXPECT_NE(refused.error().reason.find("rig.json"), std::string::npos);
-}

@@ -1,0 +1,102 @@
+#include "compute/reenact/motion_transfer.h"
+
+#include <cmath>
+#include <limits>
+
+#include "compute/body/pose_fit.h"
+#include "engine/io/sequence_json.h"
+#include "engine/util/quoted.h"
+
+namespace headon::reenact {
+
+namespace {
+
+glm::dmat4 translation(const glm::dvec3& t) {
+    glm::dmat4 m(1.0);
+    m[3] = glm::dvec4(t, 1.0);
+    return m;
+}
+
+glm::dmat4 rotation_of(const glm::dmat4& m) { return glm::dmat4(glm::dmat3(m)); }
+
+glm::dvec3 apply(const glm::dmat4& m, const glm::dvec3& p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
+
+}  // namespace
+
+Result<MotionTransfer> MotionTransfer::create(const io::RigBundle& rig, TransferReference reference,
+                                              const TransferToggles& toggles) {
+    const std::filesystem::path file = rig.dir / "rig.json";
+    const nlohmann::json* fit = nullptr;
+    if (rig.info.contains("stages") && rig.info["stages"].is_object() && rig.info["stages"].contains("face_fit"))
+        fit = &rig.info["stages"]["face_fit"];
+    if (!fit || !fit->is_object() || !fit->contains("model_to_proxy"))
+        return make_error(quoted(file) + " has no stages.face_fit.model_to_proxy: where the target's face is at rest");
+    auto face = io::parse_rigid_rows((*fit)["model_to_proxy"], file, "stages.face_fit.model_to_proxy");
+    if (!face) return face.error();
+    if (rig.keyframes.empty()) return make_error(quoted(file) + ": the rig has no keyframes");
+
+    MotionTransfer t;
+    t.m_skeleton = rig.mesh.skeleton;
+    t.m_reference = reference;
+    t.m_toggles = toggles;
+    t.m_face_inverse = glm::inverse(*face);
+    if (reference == TransferReference::target_frontal) {
+        const auto frontal = fit->find("frontal_frame");
+        if (frontal == fit->end() || !frontal->is_number_integer() || frontal->get<int64_t>() < 0)
+            return make_error(quoted(file) + " has no stages.face_fit.frontal_frame: the target's reference frame");
+        // The keyframe of the frontal frame, or the nearest one when keyframes were thinned.
+        const size_t wanted = frontal->get<size_t>();
+        const io::RigKeyframe* best = &rig.keyframes.front();
+        for (const io::RigKeyframe& k : rig.keyframes)
+            if (std::llabs(long(k.frame) - long(wanted)) < std::llabs(long(best->frame) - long(wanted))) best = &k;
+        // Keyframe parts go into the colour camera; the rig's motions are proxy → depth camera.
+        const glm::dmat4 depth_from_colour = glm::inverse(rig.depth_to_colour);
+        t.m_frontal_torso = depth_from_colour * best->camera_from_part[size_t(io::JointId::torso)];
+        t.m_frontal_head = depth_from_colour * best->camera_from_part[size_t(io::JointId::head)];
+        t.m_reference_torso = t.m_frontal_torso;
+        t.m_reference_head = t.m_frontal_head;
+    }
+    return t;
+}
+
+glm::dmat4 MotionTransfer::part_motion(const glm::dmat4& delta, const glm::dmat4& reference, const glm::dvec3& joint) const {
+    const glm::dvec3 target_pivot = apply(reference, joint);
+    const glm::dvec3 source_pivot = apply(m_source_place, joint);
+    const glm::dvec3 displacement = apply(delta, source_pivot) - source_pivot;
+    return translation(target_pivot + displacement) * rotation_of(delta) * translation(-target_pivot) * reference;
+}
+
+TransferredPose MotionTransfer::next(const SourceMotion& source) {
+    if (source.face_tracked && !m_head_reference_inverse) {
+        m_head_reference_inverse = glm::inverse(source.head_to_camera);
+        m_source_place = source.head_to_camera * m_face_inverse;
+        if (m_reference == TransferReference::source_aligned) m_reference_torso = m_reference_head = m_source_place;
+    }
+    if (source.torso_from_rest && m_head_reference_inverse && !m_torso_referenced) {
+        // The torso's first pose after s is its reference when its proxy was built after s (it is
+        // built from the first frames, which are close to s).
+        m_torso_reference_inverse = glm::inverse(*source.torso_from_rest);
+        m_torso_referenced = true;
+    }
+    TransferredPose out;
+    out.referenced = m_head_reference_inverse.has_value();
+    if (source.face_tracked && m_head_reference_inverse) {
+        m_last_head_delta = source.head_to_camera * *m_head_reference_inverse;
+        m_last_expression = source.expression;
+    }
+    if (source.torso_from_rest && m_torso_referenced) m_last_torso_delta = *source.torso_from_rest * m_torso_reference_inverse;
+
+    const glm::dmat4 torso_delta = m_toggles.torso ? m_last_torso_delta : glm::dmat4(1.0);
+    out.torso_motion = part_motion(torso_delta, m_reference_torso, m_skeleton.rest_positions[size_t(io::JointId::torso)]);
+    if (m_toggles.head)
+        out.head_motion = part_motion(m_last_head_delta, m_reference_head, m_skeleton.rest_positions[size_t(io::JointId::head)]);
+    else  // the head keeps its reference placement relative to the torso
+        out.head_motion = out.torso_motion * glm::inverse(m_reference_torso) * m_reference_head;
+    const body::PoseFit fitted = body::fit_pose(m_skeleton, out.torso_motion, out.head_motion);
+    out.pose = fitted.pose;
+    out.head_residual_m = fitted.head_residual_m;
+    if (m_toggles.expression) out.pose.expression = m_last_expression;
+    return out;
+}
+
+}  // namespace headon::reenact

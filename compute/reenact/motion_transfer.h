@@ -1,0 +1,90 @@
+#pragma once
+// The source's tracked motion carried onto a target rig (paper §6.2, issue 12 item 1): expression
+// weights copied, the head's and the torso's motions since the source's reference frame applied to
+// the target's reference pose, and inverse kinematics (compute/body/pose_fit.h) turning the two part
+// motions into the rig's torso, neck and head rotations.
+//
+// With ΔH(f) = H(f) H(s)⁻¹ (H: the tracked head_to_camera, s: the first frame the face was tracked)
+// and ΔT(f) = T(f) T(s)⁻¹ (T: the torso tracker's camera_from_rest; the rest while its proxy is being
+// built), a part's motion is its reference placement P turned by ΔX's rotation about the target's
+// joint c_t = P j and moved by the displacement of the source's corresponding point c_s:
+//   M(f) = T(c_t + ΔX c_s − c_s) · R(ΔX) · T(−c_t) · P
+// c_s = H(s) F⁻¹ j: the rig joint j, placed on the source by the face (F: rig.json
+// stages.face_fit.model_to_proxy, the target's face model in proxy space). So the target turns as
+// the source turns, about its own neck and torso, wherever each stands in its own video.
+//
+// References (where the target stands when the source is at its reference frame):
+//   target_frontal   the rig keyframe of the face fit's frontal frame (rig.json stages.face_fit.
+//                    frontal_frame): the target as its own video shows it facing the camera; the
+//                    default for cross-reenactment.
+//   source_aligned   the target's face placed on the source's head at s, P = H(s) F⁻¹ (then c_t = c_s
+//                    and M = ΔX P): the paper's self-reenactment set-up (Fig. 12: "we rigidly align
+//                    the reference target actor body to the reference frame of the source actor").
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "compute/body/deform_reference.h"
+#include "engine/io/rig_bundle.h"
+#include "engine/util/result.h"
+
+namespace headon::reenact {
+
+enum class TransferReference { target_frontal, source_aligned };
+
+// What is carried over; off: the target keeps its reference for that part.
+struct TransferToggles {
+    bool torso = true;
+    bool head = true;        // off: the head rides on the torso
+    bool expression = true;  // off: the rig's rest weights
+};
+
+// One frame of the source as the transfer needs it.
+struct SourceMotion {
+    bool face_tracked = false;
+    glm::dmat4 head_to_camera{1.0};             // the face model → the source camera
+    std::optional<glm::dmat4> torso_from_rest;  // the torso tracker's motion, when it has one this frame
+    std::vector<double> expression;             // the model's expression weights
+};
+
+struct TransferredPose {
+    body::RigPose pose;                    // joint rotations, root, expression (empty: rest)
+    glm::dmat4 torso_motion{1.0}, head_motion{1.0};  // the part motions given to the inverse kinematics
+    double head_residual_m = 0;            // what the chain could not reach (pose_fit.h)
+    bool referenced = false;               // false until the source's face was first tracked
+};
+
+class MotionTransfer {
+public:
+    // Errors name rig.json: no stages.face_fit (model_to_proxy, frontal_frame), a non-rigid matrix,
+    // no keyframes.
+    static Result<MotionTransfer> create(const io::RigBundle& rig, TransferReference reference,
+                                         const TransferToggles& toggles = {});
+
+    // The target's pose for the next source frame. A lost face keeps the last head and torso motion
+    // (the expression too); before the face is first tracked the target stands at its reference.
+    TransferredPose next(const SourceMotion& source);
+
+    TransferReference reference() const { return m_reference; }
+
+private:
+    MotionTransfer() = default;
+    glm::dmat4 part_motion(const glm::dmat4& delta, const glm::dmat4& reference, const glm::dvec3& joint) const;
+
+    io::Skeleton m_skeleton;
+    TransferReference m_reference = TransferReference::target_frontal;
+    TransferToggles m_toggles;
+    glm::dmat4 m_face_inverse{1.0};       // F⁻¹
+    glm::dmat4 m_frontal_torso{1.0}, m_frontal_head{1.0};  // target_frontal: the keyframe's parts (proxy → depth camera)
+    // Set at the source's reference frame s.
+    std::optional<glm::dmat4> m_head_reference_inverse;  // H(s)⁻¹
+    glm::dmat4 m_torso_reference_inverse{1.0};           // T(s)⁻¹ (the rest until the torso has a pose)
+    bool m_torso_referenced = false;
+    glm::dmat4 m_reference_torso{1.0}, m_reference_head{1.0};  // P_torso, P_head
+    glm::dmat4 m_source_place{1.0};                            // H(s) F⁻¹: where rig points sit on the source at s
+    glm::dmat4 m_last_head_delta{1.0}, m_last_torso_delta{1.0};
+    std::vector<double> m_last_expression;
+};
+
+}  // namespace headon::reenact

@@ -1,0 +1,106 @@
+#include "compute/reenact/reenactor.h"
+
+#include <chrono>
+
+#include "engine/util/quoted.h"
+
+namespace headon::reenact {
+
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Reenactor>> Reenactor::create(gpu::Context& context, const face::FaceModel& model,
+                                                     face::FaceModelGpu& model_gpu, const io::RigBundle& rig,
+                                                     const Intrinsics& source_camera, const ReenactParams& params) {
+    if (rig.mesh.morphs.target_count() != model.expression_count)
+        return make_error(quoted(rig.dir / "rig.glb") + " has " + std::to_string(rig.mesh.morphs.target_count()) +
+                          " morph targets, the face model " + std::to_string(model.expression_count) + " expressions");
+    auto transfer = MotionTransfer::create(rig, params.reference, params.toggles);
+    if (!transfer) return transfer.error();
+    std::unique_ptr<Reenactor> r(new Reenactor(context, rig, params, std::move(*transfer)));
+    auto tracker = facetrack::SourceTracker::create(context, model, model_gpu, source_camera, params.tracking);
+    if (!tracker) return tracker.error();
+    r->m_tracker = std::move(*tracker);
+    if (params.gaze && !rig.eyes_dir.empty()) {
+        auto classes = gaze::load_gaze_classes(rig.eyes_dir / "eyes.json");
+        if (!classes) return classes.error();
+        r->m_tracker->set_gaze_classes(std::move(*classes));
+    }
+    auto renderer = vbr::Renderer::create(context, r->m_rig);
+    if (!renderer) return renderer.error();
+    r->m_renderer = std::move(*renderer);
+    return r;
+}
+
+Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<glm::u8vec3>& colour,
+                                                      const Image<uint16_t>& depth_mm,
+                                                      const std::optional<landmarks::LandmarkPoints>& points) {
+    ReenactedFrame frame;
+    frame.source_frame = index;
+    auto start = std::chrono::steady_clock::now();
+    auto tracked = m_tracker->track(colour, depth_mm, points);
+    if (!tracked) return tracked.error();
+    frame.times.tracking_ms = ms_since(start);
+    frame.times.tracking_face_gpu_ms = tracked->face.gpu_ms;
+    frame.face_tracked = tracked->face.tracked;
+    frame.lost_reason = tracked->face.lost_reason;
+
+    start = std::chrono::steady_clock::now();
+    SourceMotion motion{.face_tracked = tracked->face.tracked,
+                        .head_to_camera = tracked->face.model_to_camera,
+                        .expression = tracked->face.expression};
+    if (tracked->torso && !tracked->torso->lost) motion.torso_from_rest = tracked->torso->camera_from_rest;
+    frame.transfer = m_transfer.next(motion);
+    frame.params.frame = index;
+    frame.params.pose = frame.transfer.pose;
+    if (m_params.gaze && tracked->gaze) {
+        if (tracked->gaze->closed) frame.params.eyes_closed = true;
+        else if (tracked->gaze->valid) frame.params.gaze_class = tracked->gaze->gaze_class;
+    }
+    if (m_params.smoothing) {
+        std::optional<vbr::FrameParams> ready = m_smoother.push(frame.params);
+        frame.times.transfer_ms = ms_since(start);
+        m_pending.push_back(std::move(frame));
+        if (!ready) return std::optional<ReenactedFrame>();
+        ReenactedFrame out = std::move(m_pending.front());
+        m_pending.pop_front();
+        out.params = *ready;
+        auto rendered = render(std::move(out));
+        if (!rendered) return rendered.error();
+        return std::optional<ReenactedFrame>(std::move(*rendered));
+    }
+    frame.times.transfer_ms = ms_since(start);
+    auto rendered = render(std::move(frame));
+    if (!rendered) return rendered.error();
+    return std::optional<ReenactedFrame>(std::move(*rendered));
+}
+
+Result<std::optional<ReenactedFrame>> Reenactor::finish() {
+    std::optional<vbr::FrameParams> last = m_smoother.finish();
+    if (!last || m_pending.empty()) return std::optional<ReenactedFrame>();
+    ReenactedFrame out = std::move(m_pending.front());
+    m_pending.clear();
+    out.params = *last;
+    auto rendered = render(std::move(out));
+    if (!rendered) return rendered.error();
+    return std::optional<ReenactedFrame>(std::move(*rendered));
+}
+
+Result<ReenactedFrame> Reenactor::render(ReenactedFrame frame) {
+    const auto start = std::chrono::steady_clock::now();
+    auto rendered = m_renderer->render(m_pool, frame.params.pose, vbr::RenderMode::video, false, m_params.output_depth);
+    if (!rendered) return make_error("frame " + std::to_string(frame.source_frame) + ": " + rendered.error().reason);
+    frame.colour = std::move(rendered->colour);
+    frame.depth_mm = std::move(rendered->depth_mm);
+    frame.synthesis_profile = rendered->profile;
+    frame.times.synthesis_gpu_ms = rendered->profile.total_ms();
+    frame.times.synthesis_ms = ms_since(start);
+    return frame;
+}
+
+}  // namespace headon::reenact
