@@ -1,9 +1,11 @@
 #include "compute/reenact/motion_transfer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "compute/body/pose_fit.h"
+#include "compute/eval/trajectory_metrics.h"
 #include "engine/io/sequence_json.h"
 #include "engine/util/quoted.h"
 
@@ -20,6 +22,11 @@ glm::dmat4 translation(const glm::dvec3& t) {
 glm::dmat4 rotation_of(const glm::dmat4& m) { return glm::dmat4(glm::dmat3(m)); }
 
 glm::dvec3 apply(const glm::dmat4& m, const glm::dvec3& p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); }
+
+// The face correction's rounds: each leaves the neck's share of the last error (≤ 0.3 on the rigs
+// measured), so 8 reach 0.02° from any turn a head makes.
+constexpr int k_face_rounds = 8;
+constexpr double k_face_tolerance_deg = 0.02;
 
 }  // namespace
 
@@ -40,7 +47,7 @@ Result<MotionTransfer> MotionTransfer::create(const io::RigBundle& rig, Transfer
     t.m_reference = reference;
     t.m_toggles = toggles;
     t.m_face_inverse = glm::inverse(*face);
-    if (reference == TransferReference::target_frontal) {
+    {
         const auto frontal = fit->find("frontal_frame");
         if (frontal == fit->end() || !frontal->is_number_integer() || frontal->get<int64_t>() < 0)
             return make_error(quoted(file) + " has no stages.face_fit.frontal_frame: the target's reference frame");
@@ -53,10 +60,33 @@ Result<MotionTransfer> MotionTransfer::create(const io::RigBundle& rig, Transfer
         const glm::dmat4 depth_from_colour = glm::inverse(rig.depth_to_colour);
         t.m_frontal_torso = depth_from_colour * best->camera_from_part[size_t(io::JointId::torso)];
         t.m_frontal_head = depth_from_colour * best->camera_from_part[size_t(io::JointId::head)];
-        t.m_reference_torso = t.m_frontal_torso;
-        t.m_reference_head = t.m_frontal_head;
+        if (reference == TransferReference::target_frontal) {
+            t.m_reference_torso = t.m_frontal_torso;
+            t.m_reference_head = t.m_frontal_head;
+        }
+    }
+    if (const auto face_mask = rig.mesh.masks.find("face"); face_mask != rig.mesh.masks.end()) {
+        std::vector<size_t> face_vertices;
+        for (size_t v = 0; v < face_mask->second.size() && v < rig.mesh.skin.size(); ++v)
+            if (face_mask->second[v] >= 0.5f) face_vertices.push_back(v);
+        const size_t stride = std::max<size_t>(1, face_vertices.size() / 400);
+        for (size_t i = 0; i < face_vertices.size(); i += stride) {
+            t.m_face_rest.emplace_back(rig.mesh.proxy.positions[face_vertices[i]]);
+            t.m_face_weights.emplace_back(rig.mesh.skin[face_vertices[i]]);
+        }
     }
     return t;
+}
+
+glm::dmat4 MotionTransfer::skinned_face_motion(const body::RigPose& pose) const {
+    const auto joints = body::reference::joint_transforms(m_skeleton, pose);
+    std::vector<glm::dvec3> moved(m_face_rest.size());
+    for (size_t i = 0; i < m_face_rest.size(); ++i) {
+        glm::dvec3 p(0.0);
+        for (size_t j = 0; j < joints.size(); ++j) p += m_face_weights[i][int(j)] * apply(joints[j], m_face_rest[i]);
+        moved[i] = p;
+    }
+    return eval::align_rigid(m_face_rest, moved);
 }
 
 glm::dmat4 MotionTransfer::part_motion(const glm::dmat4& delta, const glm::dmat4& reference, const glm::dvec3& joint) const {
@@ -70,13 +100,10 @@ TransferredPose MotionTransfer::next(const SourceMotion& source) {
     if (source.face_tracked && !m_head_reference_inverse) {
         m_head_reference_inverse = glm::inverse(source.head_to_camera);
         m_source_place = source.head_to_camera * m_face_inverse;
-        if (m_reference == TransferReference::source_aligned) m_reference_torso = m_reference_head = m_source_place;
-    }
-    if (source.torso_from_rest && m_head_reference_inverse && !m_torso_referenced) {
-        // The torso's first pose after s is its reference when its proxy was built after s (it is
-        // built from the first frames, which are close to s).
-        m_torso_reference_inverse = glm::inverse(*source.torso_from_rest);
-        m_torso_referenced = true;
+        if (m_reference == TransferReference::source_aligned) {
+            m_reference_head = m_source_place;
+            m_reference_torso = source.aligned_torso ? *source.aligned_torso : m_source_place;
+        }
     }
     TransferredPose out;
     out.referenced = m_head_reference_inverse.has_value();
@@ -84,7 +111,7 @@ TransferredPose MotionTransfer::next(const SourceMotion& source) {
         m_last_head_delta = source.head_to_camera * *m_head_reference_inverse;
         m_last_expression = source.expression;
     }
-    if (source.torso_from_rest && m_torso_referenced) m_last_torso_delta = *source.torso_from_rest * m_torso_reference_inverse;
+    if (source.torso_from_rest && m_head_reference_inverse) m_last_torso_delta = *source.torso_from_rest;
 
     const glm::dmat4 torso_delta = m_toggles.torso ? m_last_torso_delta : glm::dmat4(1.0);
     out.torso_motion = part_motion(torso_delta, m_reference_torso, m_skeleton.rest_positions[size_t(io::JointId::torso)]);
@@ -92,7 +119,20 @@ TransferredPose MotionTransfer::next(const SourceMotion& source) {
         out.head_motion = part_motion(m_last_head_delta, m_reference_head, m_skeleton.rest_positions[size_t(io::JointId::head)]);
     else  // the head keeps its reference placement relative to the torso
         out.head_motion = out.torso_motion * glm::inverse(m_reference_torso) * m_reference_head;
-    const body::PoseFit fitted = body::fit_pose(m_skeleton, out.torso_motion, out.head_motion);
+    glm::dmat4 goal = out.head_motion;
+    body::PoseFit fitted = body::fit_pose(m_skeleton, out.torso_motion, goal);
+    if (m_face_rest.size() >= 3) {
+        auto turn_error_deg = [&](const glm::dmat4& face) {
+            return glm::degrees(glm::length(body::rotation_vector(glm::dmat3(face) * glm::transpose(glm::dmat3(out.head_motion)))));
+        };
+        glm::dmat4 face = skinned_face_motion(fitted.pose);
+        for (int round = 0; round < k_face_rounds && turn_error_deg(face) > k_face_tolerance_deg; ++round) {
+            goal = out.head_motion * glm::inverse(face) * goal;
+            fitted = body::fit_pose(m_skeleton, out.torso_motion, goal);
+            face = skinned_face_motion(fitted.pose);
+        }
+        out.face_turn_error_deg = turn_error_deg(face);
+    }
     out.pose = fitted.pose;
     out.head_residual_m = fitted.head_residual_m;
     if (m_toggles.expression) out.pose.expression = m_last_expression;

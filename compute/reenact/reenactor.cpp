@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "compute/reenact/body_alignment.h"
 #include "engine/util/quoted.h"
 
 namespace headon::reenact {
@@ -23,6 +24,7 @@ Result<std::unique_ptr<Reenactor>> Reenactor::create(gpu::Context& context, cons
     auto transfer = MotionTransfer::create(rig, params.reference, params.toggles);
     if (!transfer) return transfer.error();
     std::unique_ptr<Reenactor> r(new Reenactor(context, rig, params, std::move(*transfer)));
+    r->m_source_camera = source_camera;
     auto tracker = facetrack::SourceTracker::create(context, model, model_gpu, source_camera, params.tracking);
     if (!tracker) return tracker.error();
     r->m_tracker = std::move(*tracker);
@@ -55,6 +57,12 @@ Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<
                         .head_to_camera = tracked->face.model_to_camera,
                         .expression = tracked->face.expression};
     if (tracked->torso && !tracked->torso->lost) motion.torso_from_rest = tracked->torso->camera_from_rest;
+    if (m_params.reference == TransferReference::source_aligned && motion.face_tracked && !m_transfer.referenced()) {
+        const glm::dmat4 starts[] = {m_transfer.frontal_torso(), m_transfer.frontal_torso_on(motion.head_to_camera)};
+        auto aligned = align_target_torso(m_context, m_rig, m_source_camera, depth_mm, starts);
+        if (!aligned) return aligned.error();
+        motion.aligned_torso = aligned->torso;
+    }
     frame.transfer = m_transfer.next(motion);
     frame.params.frame = index;
     frame.params.pose = frame.transfer.pose;

@@ -70,6 +70,7 @@ private:
     gpu::Context& m_context;
     io::RigBundle m_rig;
     ReenactParams m_params;
+    Intrinsics m_source_camera;
     MotionTransfer m_transfer;
     graph::TransientPool m_pool;
     std::unique_ptr<facetrack::SourceTracker> m_tracker;

@@ -157,3 +157,29 @@ TEST(MouthWarp, TheReferenceOfAnIdentityFanCopiesTheSource) {
     // The region lies inside the enlarged polygon's box only.
     EXPECT_EQ(out[0], 0u);
 }
+
+// Face vertices skinned partly to the neck (as the heat-diffusion weights give near the jaw) turn
+// less than the head joint; the transfer corrects the joint's goal so the face itself turns as asked.
+TEST(MotionTransfer, TheSkinnedFaceTurnsByTheWholeHeadMotion) {
+    const glm::dmat4 frontal(1.0);
+    io::RigBundle rig = make_rig(frontal, frontal);
+    std::vector<float> face_mask;
+    for (int i = 0; i < 60; ++i) {
+        const double a = 0.1 * i;
+        rig.mesh.proxy.positions.emplace_back(0.05 * std::cos(a), -0.02 + 0.003 * (i % 7), 0.9 + 0.05 * std::sin(a));
+        rig.mesh.skin.emplace_back(0.0f, 0.3f, 0.7f);
+        face_mask.push_back(1.0f);
+    }
+    rig.mesh.masks["face"] = face_mask;
+    auto transfer = reenact::MotionTransfer::create(rig, reenact::TransferReference::target_frontal);
+    ASSERT_TRUE(transfer);
+    const glm::dmat4 h0 = rigid({0, 0, 0}, {0, 0, 0.8});
+    transfer->next({.face_tracked = true, .head_to_camera = h0});
+    const reenact::TransferredPose p =
+        transfer->next({.face_tracked = true, .head_to_camera = rigid({0.05, glm::radians(20.0), 0}, {0, 0, 0}) * h0});
+    EXPECT_LT(p.face_turn_error_deg, 0.1);
+    // Without the correction the face would be ~0.3 · (the neck's share) short of the 20°.
+    const auto joints = body::reference::joint_transforms(rig.mesh.skeleton, p.pose);
+    const double head_joint_turn = angle_deg(glm::dmat3(joints[2]) * glm::transpose(glm::dmat3(frontal)));
+    EXPECT_GT(head_joint_turn, 20.5);  // the joint over-turns so the blended face lands on 20°
+}
