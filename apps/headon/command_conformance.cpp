@@ -30,6 +30,7 @@
 #include "compute/tsdf/tsdf_conformance.h"
 #include "compute/vbr/field_extension_conformance.h"
 #include "compute/gaze/gaze_conformance.h"
+#include "compute/poisson/poisson_conformance.h"
 #include "engine/io/atomic_file.h"
 
 namespace headon::cli {
@@ -89,6 +90,7 @@ int run_conformance(Args& args) {
     add(vbr::check_field_extension(*gpu, pool));  // synthetic fields: needs no data
     add(vbr::check_vbr_kernels(*gpu, pool));      // the same synthetic rig as body's
     add(gaze::check_gaze_kernels(*gpu, pool));    // procedural eye images: needs no data
+    add(poisson::check_poisson_kernels(*gpu, pool));  // seeded mouth/eye scenes: needs no data
 
     int failed = 0;
     std::printf("%-48s %12s %12s %12s %-10s %s\n", "check", "max_err", "rms_err", "tolerance", "unit", "result");
