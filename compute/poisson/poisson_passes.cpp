@@ -23,6 +23,8 @@ glm::uvec3 pixel_groups(glm::uvec2 size) { return {(size.x + 7) / 8, (size.y + 7
 
 VkDeviceSize level_bytes(glm::uvec2 size) { return VkDeviceSize(size.x) * size.y * kVec4; }
 
+bool fits_one_workgroup(glm::uvec2 size) { return size.x * size.y <= HEADON_POISSON_COARSEST_PIXELS; }
+
 shader::PoissonFramePush frame_push(const PoissonInputs& in, const PoissonParams& params, float serial) {
     return {in.frame_width,  in.frame_height,  in.window.x, in.window.y, in.window.width, in.window.height,
             uint32_t(params.guidance), serial};
@@ -41,6 +43,8 @@ public:
         m_sweep = graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/sweep", 4, sizeof(shader::PoissonLevelPush)));
         m_restrict =
             graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/restrict", 6, sizeof(shader::PoissonLevelPush)));
+        m_coarsest =
+            graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/coarsest", 4, sizeof(shader::PoissonLevelPush)));
         m_prolong =
             graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/prolong", 4, sizeof(shader::PoissonLevelPush)));
     }
@@ -53,6 +57,7 @@ public:
             for (uint32_t i = 0; i < count; ++i) u = sweep(l, u, op, suffix + "." + std::to_string(sweep_index++));
         };
         if (l + 1 == m_levels.size()) {
+            if (fits_one_workgroup(m_levels[l])) return coarsest(l, u, op, suffix);
             sweeps(m_params.coarsest_sweeps);
             return u;
         }
@@ -67,7 +72,7 @@ public:
 private:
     shader::PoissonLevelPush level_push(uint32_t l) const {
         const glm::uvec2 fine = m_levels[l], coarse = l + 1 < m_levels.size() ? m_levels[l + 1] : fine;
-        return {fine.x, fine.y, coarse.x, coarse.y, m_params.omega, 0, 0, 0};
+        return {fine.x, fine.y, coarse.x, coarse.y, m_params.omega, m_params.coarsest_sweeps, 0, 0};
     }
 
     BufferHandle sweep(uint32_t l, BufferHandle u, Operator op, const std::string& suffix) {
@@ -87,6 +92,27 @@ private:
                 [pipeline = m_sweep, push = level_push(l), groups = pixel_groups(m_levels[l])](const Data& d,
                                                                                                PassContext& ctx) {
                     ctx.dispatch(pipeline, {d.u, d.system, d.couplings, d.next}, push, groups);
+                })
+            .next;
+    }
+
+    // All of the coarsest level's sweeps in one single-workgroup pass (coarsest.comp).
+    BufferHandle coarsest(uint32_t l, BufferHandle u, Operator op, const std::string& suffix) {
+        struct Data {
+            BufferHandle u, system, couplings, next;
+        };
+        const std::string pass = m_name + ".coarsest" + suffix;
+        return m_graph
+            .add_pass<Data>(
+                pass, PassKind::compute,
+                [&](PassBuilder& b, Data& d) {
+                    d.u = b.read(u);
+                    d.system = b.read(op.system);
+                    d.couplings = b.read(op.couplings);
+                    d.next = b.write(b.create_buffer({.size = level_bytes(m_levels[l]), .name = pass}));
+                },
+                [pipeline = m_coarsest, push = level_push(l)](const Data& d, PassContext& ctx) {
+                    ctx.dispatch(pipeline, {d.u, d.system, d.couplings, d.next}, push, {1, 1, 1});
                 })
             .next;
     }
@@ -141,7 +167,7 @@ private:
     const PoissonParams& m_params;
     std::vector<glm::uvec2> m_levels;
     std::string m_name;
-    const gpu::ComputePipeline *m_sweep, *m_restrict, *m_prolong;
+    const gpu::ComputePipeline *m_sweep, *m_restrict, *m_coarsest, *m_prolong;
 };
 
 }  // namespace
@@ -257,7 +283,8 @@ ScheduleCost schedule_cost(glm::uvec2 window, const PoissonParams& params) {
     for (uint32_t l = 0; l < levels.size(); ++l) {
         const bool coarsest = l + 1 == levels.size();
         const uint32_t sweeps = coarsest ? params.coarsest_sweeps : params.pre_sweeps + params.post_sweeps;
-        cost.passes += params.cycles * (sweeps + (coarsest ? 0 : 2));
+        const uint32_t sweep_passes = coarsest && fits_one_workgroup(levels[l]) ? 1 : sweeps;
+        cost.passes += params.cycles * (sweep_passes + (coarsest ? 0 : 2));
         if (l == 0) cost.level0_sweeps = params.cycles * sweeps;
         cost.equivalent_sweeps += params.cycles * sweeps * std::ldexp(1.0, -2 * int(l));
     }

@@ -81,6 +81,9 @@ TEST_F(Poisson, AConstantOffsetComesOutWithinALevelAndNothingElseChanges) {
     EXPECT_LE(worst_inside, 1);
     EXPECT_EQ(changed_outside, 0u);
     EXPECT_LT(out->window->pixels(), size_t(80 * 60));  // the work is the region's, not the frame's
+    size_t coarsest = 0;  // the 2×2 coarsest level in one pass per cycle
+    for (const auto& p : out->profile.passes) coarsest += p.name.rfind("poisson.coarsest.", 0) == 0;
+    EXPECT_EQ(coarsest, size_t(PoissonParams{}.cycles));
 }
 
 TEST_F(Poisson, PasteWritesOnlyTheRegionIntoTheCallersFrame) {
