@@ -65,7 +65,8 @@ int run_model(Args& args);
 int run_convert(Args& args);
 int run_reconstruct(Args& args);  // TSDF reconstruction (issue 5)
 int run_synth(Args& args), run_bench_synth(Args& args);  // synthetic studio (issue 4)
-int run_bench_tsdf(Args& args), run_bench_render(Args& args);  // TSDF against Open3D (issue 5, bench_tsdf.cpp)
+int run_bench_tsdf(Args& args), run_bench_render(Args& args);
+int run_bench_poisson(Args& args);  // Poisson blend against OpenCV (issue 12, bench_poisson.cpp)  // TSDF against Open3D (issue 5, bench_tsdf.cpp)
 int run_record(Args& args), run_play(Args& args), run_fakenect_dump(Args& args), run_bench_capture(Args& args);  // capture (issue 3)
 int run_landmarks(Args& args);  // 68 facial landmarks and their NME (issue 9, item 1)
 int run_fit_face(Args& args);   // landmarks lifted to the proxy, the face model fitted (issue 9, items 2–3)
