@@ -1,7 +1,7 @@
 #version 460
 // The coarsest level's sweeps in one pass: one workgroup holds the whole level (at most
 // HEADON_POISSON_COARSEST_PIXELS pixels) in shared memory and runs `sweeps` damped Jacobi sweeps,
-// the same arithmetic as sweep.comp. On lavapipe a pass costs ~30–40 µs whatever its size
+// the same arithmetic as sweep.comp. On lavapipe a pass costs ~30–50 µs whatever its size
 // (measured: docs/performance.md, "Poisson blend"), so 16 tiny sweeps as 16 passes cost more than
 // the 32 barriers here. CPU reference: poisson::reference::jacobi_sweep, `sweeps` times.
 #include "common/poisson_interface.h"
