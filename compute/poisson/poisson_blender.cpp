@@ -85,11 +85,11 @@ Result<BlendResult> PoissonBlender::blend_detailed(graph::TransientPool& pool, c
                                   d.warm = b.write(in.warm, graph::Access::transfer_write);
                               },
                               [](const Fill& d, graph::PassContext& ctx) {
-                                  ctx.fill_buffer(d.warm, 0xBF800000u);  // −1.0f: never a serial
+                                  ctx.fill_buffer(d.warm, 0xBF800000u);  // −1.0f everywhere: w = kUnsolved
                               })
                           .warm;
         }
-        in.warm_serial_read = result.warm ? previous : -1.0f;
+        in.warm_serial_read = result.warm ? previous : kNoSerial;
         in.warm_serial_write = serial;
     }
     const PoissonSolve solve = add_poisson_solve(graph, in, m_params);

@@ -11,7 +11,7 @@ namespace headon::poisson {
 
 namespace {
 
-constexpr double kScheduleTolerance = 1.0 / 256.0;  // levels
+constexpr double kScheduleTolerance = 1.0 / 1024.0;  // levels
 constexpr double kSolveTolerance = 0.5;             // levels
 constexpr double kResidualTolerance = 0.01;         // levels
 

@@ -3,10 +3,12 @@
 // .words, .keep) against poisson_reference.h, on the seeded scenes of poisson_scene.h, each run
 // by PoissonBlender with the default parameters:
 //   poisson.schedule.<scene>  the GPU's float solution against the double reference running the
-//                             same schedule from the same start: max |Δ| in levels. Tolerance 2^-8
-//                             levels (256 float ulps of 255, the largest value): the schedule is a
+//                             same schedule from the same start: max |Δ| in levels. Tolerance 2^-10
+//                             levels (64 float ulps of 255, the largest value): the schedule is a
 //                             chain of contractions (sweeps) and corrections, each pass rounding to
-//                             an ulp of the values (2^-16 at 255), over ~110 passes.
+//                             an ulp of the values (2^-16 at 255); measured ≤ 3.7e-4. Tight on
+//                             purpose: a start off by one level (a warm-start tag matching a fresh
+//                             buffer) came out of 7 V-cycles as 1.4e-3 and passed 2^-8.
 //   poisson.solve.<scene>     the GPU's solution against the exact discrete solution: max |Δ| in
 //                             levels. Tolerance 0.5 levels: the output is 8-bit, so within half a
 //                             level the rounded blend differs from the exact one's by at most 1.

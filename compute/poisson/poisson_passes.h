@@ -35,8 +35,10 @@
 // it: the reference runs the same schedule, poisson_reference.h).
 //
 // Warm start: a vec4 per frame pixel, xyz = the previous solution minus the previous source, w =
-// the serial of the frame that wrote it. setup uses a pixel's xyz when its w equals
-// `warm_serial_read`; keep writes every window pixel with `warm_serial_write` (solved) or −1.
+// the serial (≥ 0) of the frame that wrote it. setup uses a pixel's xyz when its w equals
+// `warm_serial_read`; keep writes every window pixel with `warm_serial_write` (solved) or
+// kUnsolved (fixed). A caller with no previous frame reads kNoSerial, which nothing carries (a fresh
+// buffer must be filled with kUnsolved, whose xyz are then not 0).
 // Warm-starting the correction rather than the colour: when the mouth moves, the content moves
 // with the source, while the correction that fits it to the destination changes slowly.
 #include <cstdint>
@@ -48,6 +50,9 @@
 
 namespace headon::poisson {
 
+constexpr float kUnsolved = -1.0f;  // w of a pixel no frame solved (keep, a cleared buffer)
+constexpr float kNoSerial = -2.0f;  // a warm_serial_read that matches no pixel: a cold start
+
 struct PoissonInputs {
     uint32_t frame_width = 0, frame_height = 0;
     graph::BufferHandle destination;  // RGBA8 words (engine/util/pixel_packing.h), frame-sized
@@ -55,7 +60,7 @@ struct PoissonInputs {
     graph::BufferHandle mask;         // float per frame pixel, > 0 = in the region
     PoissonWindow window;             // check_window() holds; the region's pixels lie in it
     graph::BufferHandle warm;         // optional: frame-sized vec4 warm start (read, then written)
-    float warm_serial_read = -2.0f;   // setup: the serial whose corrections to use
+    float warm_serial_read = kNoSerial; // setup: the serial whose corrections to use
     float warm_serial_write = 0.0f;   // keep: the serial to write (exact in float: < 2^24)
 };
 

@@ -138,6 +138,13 @@ TEST_F(Poisson, WarmStartConvergesFurtherThanColdWithTheSameSweeps) {
     auto cold_out = cold->blend_detailed(pool, second.destination, second.source, second.mask);
     ASSERT_TRUE(cold_out.ok());
     EXPECT_FALSE(cold_out->warm);
+    // A fresh warm-start blender's first call is a cold start, bit for bit (its cleared buffer
+    // must match no serial).
+    auto fresh = make_blender(one_cycle, true);
+    auto fresh_out = fresh->blend_detailed(pool, second.destination, second.source, second.mask);
+    ASSERT_TRUE(fresh_out.ok());
+    EXPECT_FALSE(fresh_out->warm);
+    EXPECT_EQ(fresh_out->solution, cold_out->solution);
     const double r_warm = residual_of(second, *warm_out, Guidance::mixed);
     const double r_cold = residual_of(second, *cold_out, Guidance::mixed);
     std::printf("one V-cycle on the next frame: residual warm %.4g, cold %.4g levels\n", r_warm, r_cold);
