@@ -31,7 +31,7 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 constexpr double kTargetResidual = 0.01;  // levels
-const char* kPassKinds[] = {"poisson.setup", "poisson.sweep", "poisson.coarsest", "poisson.restrict", "poisson.prolong", "poisson.words",
+const char* kPassKinds[] = {"poisson.setup", "poisson.sweep", "poisson.shared_sweeps", "poisson.restrict", "poisson.prolong", "poisson.words",
                             "poisson.keep"};
 
 struct RegionCase {

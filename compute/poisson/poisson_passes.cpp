@@ -23,7 +23,7 @@ glm::uvec3 pixel_groups(glm::uvec2 size) { return {(size.x + 7) / 8, (size.y + 7
 
 VkDeviceSize level_bytes(glm::uvec2 size) { return VkDeviceSize(size.x) * size.y * kVec4; }
 
-bool fits_one_workgroup(glm::uvec2 size) { return size.x * size.y <= HEADON_POISSON_COARSEST_PIXELS; }
+bool fits_one_workgroup(glm::uvec2 size) { return size.x * size.y <= HEADON_POISSON_SHARED_PIXELS; }
 
 shader::PoissonFramePush frame_push(const PoissonInputs& in, const PoissonParams& params, float serial) {
     return {in.frame_width,  in.frame_height,  in.window.x, in.window.y, in.window.width, in.window.height,
@@ -43,8 +43,8 @@ public:
         m_sweep = graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/sweep", 4, sizeof(shader::PoissonLevelPush)));
         m_restrict =
             graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/restrict", 6, sizeof(shader::PoissonLevelPush)));
-        m_coarsest =
-            graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/coarsest", 4, sizeof(shader::PoissonLevelPush)));
+        m_shared_sweeps = graph.compute_pipeline(
+            passes::storage_buffers_pipeline("poisson/shared_sweeps", 4, sizeof(shader::PoissonLevelPush)));
         m_prolong =
             graph.compute_pipeline(passes::storage_buffers_pipeline("poisson/prolong", 4, sizeof(shader::PoissonLevelPush)));
     }
@@ -53,26 +53,31 @@ public:
     BufferHandle cycle(uint32_t l, BufferHandle u, Operator op, uint32_t c) {
         const std::string suffix = ".l" + std::to_string(l) + ".c" + std::to_string(c);
         uint32_t sweep_index = 0;
-        auto sweeps = [&](uint32_t count) {
+        // `count` sweeps: one pass for a level that fits a workgroup, else one pass per sweep.
+        auto sweeps = [&](uint32_t count, const char* tag) {
+            if (count == 0) return;
+            if (fits_one_workgroup(m_levels[l])) {
+                u = shared_sweeps(l, u, op, count, suffix + "." + tag);
+                return;
+            }
             for (uint32_t i = 0; i < count; ++i) u = sweep(l, u, op, suffix + "." + std::to_string(sweep_index++));
         };
         if (l + 1 == m_levels.size()) {
-            if (fits_one_workgroup(m_levels[l])) return coarsest(l, u, op, suffix);
-            sweeps(m_params.coarsest_sweeps);
+            sweeps(m_params.coarsest_sweeps, "coarsest");
             return u;
         }
-        sweeps(m_params.pre_sweeps);
+        sweeps(m_params.pre_sweeps, "pre");
         auto [coarse, coarse_zero] = restrict_residual(l, u, op, suffix);
         const BufferHandle correction = cycle(l + 1, coarse_zero, coarse, c);
         u = prolong(l, correction, u, op.system, suffix);
-        sweeps(m_params.post_sweeps);
+        sweeps(m_params.post_sweeps, "post");
         return u;
     }
 
 private:
     shader::PoissonLevelPush level_push(uint32_t l) const {
         const glm::uvec2 fine = m_levels[l], coarse = l + 1 < m_levels.size() ? m_levels[l + 1] : fine;
-        return {fine.x, fine.y, coarse.x, coarse.y, m_params.omega, m_params.coarsest_sweeps, 0, 0};
+        return {fine.x, fine.y, coarse.x, coarse.y, m_params.omega, 0, 0, 0};
     }
 
     BufferHandle sweep(uint32_t l, BufferHandle u, Operator op, const std::string& suffix) {
@@ -96,12 +101,14 @@ private:
             .next;
     }
 
-    // All of the coarsest level's sweeps in one single-workgroup pass (coarsest.comp).
-    BufferHandle coarsest(uint32_t l, BufferHandle u, Operator op, const std::string& suffix) {
+    // `count` sweeps of a small level in one single-workgroup pass (shared_sweeps.comp).
+    BufferHandle shared_sweeps(uint32_t l, BufferHandle u, Operator op, uint32_t count, const std::string& suffix) {
         struct Data {
             BufferHandle u, system, couplings, next;
         };
-        const std::string pass = m_name + ".coarsest" + suffix;
+        const std::string pass = m_name + ".shared_sweeps" + suffix;
+        shader::PoissonLevelPush push = level_push(l);
+        push.sweeps = count;
         return m_graph
             .add_pass<Data>(
                 pass, PassKind::compute,
@@ -111,7 +118,7 @@ private:
                     d.couplings = b.read(op.couplings);
                     d.next = b.write(b.create_buffer({.size = level_bytes(m_levels[l]), .name = pass}));
                 },
-                [pipeline = m_coarsest, push = level_push(l)](const Data& d, PassContext& ctx) {
+                [pipeline = m_shared_sweeps, push](const Data& d, PassContext& ctx) {
                     ctx.dispatch(pipeline, {d.u, d.system, d.couplings, d.next}, push, {1, 1, 1});
                 })
             .next;
@@ -167,7 +174,7 @@ private:
     const PoissonParams& m_params;
     std::vector<glm::uvec2> m_levels;
     std::string m_name;
-    const gpu::ComputePipeline *m_sweep, *m_restrict, *m_coarsest, *m_prolong;
+    const gpu::ComputePipeline *m_sweep, *m_restrict, *m_shared_sweeps, *m_prolong;
 };
 
 }  // namespace
@@ -283,7 +290,10 @@ ScheduleCost schedule_cost(glm::uvec2 window, const PoissonParams& params) {
     for (uint32_t l = 0; l < levels.size(); ++l) {
         const bool coarsest = l + 1 == levels.size();
         const uint32_t sweeps = coarsest ? params.coarsest_sweeps : params.pre_sweeps + params.post_sweeps;
-        const uint32_t sweep_passes = coarsest && fits_one_workgroup(levels[l]) ? 1 : sweeps;
+        const uint32_t sweep_passes =
+            !fits_one_workgroup(levels[l]) ? sweeps
+            : coarsest                     ? uint32_t(params.coarsest_sweeps > 0)
+                                           : uint32_t(params.pre_sweeps > 0) + uint32_t(params.post_sweeps > 0);
         cost.passes += params.cycles * (sweep_passes + (coarsest ? 0 : 2));
         if (l == 0) cost.level0_sweeps = params.cycles * sweeps;
         cost.equivalent_sweeps += params.cycles * sweeps * std::ldexp(1.0, -2 * int(l));

@@ -21,8 +21,8 @@
 //                              warm start's correction, below), the destination at fixed ones;
 //   per V-cycle c, at level l (window halved per level, poisson_levels()):
 //   name.sweep.l<l>.c<c>.<i>   damped Jacobi, u ← (1−ω)u + ω(Σ_q c_q·u_q + b)/d (sweep.comp);
-//   name.coarsest.l<L>.c<c>    the coarsest level's sweeps in one workgroup when it has at most
-//                              64 pixels (coarsest.comp), else as name.sweep passes;
+//   name.shared_sweeps.l<l>.c<c>.<pre|post|coarsest>  instead, on a level of at most 64 pixels,
+//                              that run of sweeps in one workgroup (shared_sweeps.comp);
 //   name.restrict.l<l>.c<c>    level l+1's problem for the correction: a coarse cell is unknown when
 //                              all its 2×2 children are; right-hand side = the children's residuals
 //                              summed, operator ½·PᵀAP (P piecewise constant), correction 0;

@@ -30,21 +30,21 @@ struct PoissonFramePush {
 };
 HEADON_CHECK_SIZE(PoissonFramePush, 32);
 
-// poisson/sweep, poisson/coarsest, poisson/restrict, poisson/prolong: a level's window (and the
-// coarser one).
+// poisson/sweep, poisson/shared_sweeps, poisson/restrict, poisson/prolong: a level's window (and
+// the coarser one).
 struct PoissonLevelPush {
     uint width;
     uint height;
     uint coarse_width;   // restrict, prolong
     uint coarse_height;
-    float omega;         // sweep, coarsest: the Jacobi damping
-    uint sweeps;         // coarsest: how many sweeps the one workgroup runs
+    float omega;         // sweep, shared_sweeps: the Jacobi damping
+    uint sweeps;         // shared_sweeps: how many sweeps the one workgroup runs
     uint pad0, pad1;
 };
 HEADON_CHECK_SIZE(PoissonLevelPush, 32);
 
-// poisson/coarsest solves a level of at most this many pixels in one workgroup.
-#define HEADON_POISSON_COARSEST_PIXELS 64u
+// poisson/shared_sweeps sweeps a level of at most this many pixels in one workgroup.
+#define HEADON_POISSON_SHARED_PIXELS 64u
 
 HEADON_SHADER_NAMESPACE_END
 

@@ -81,9 +81,9 @@ TEST_F(Poisson, AConstantOffsetComesOutWithinALevelAndNothingElseChanges) {
     EXPECT_LE(worst_inside, 1);
     EXPECT_EQ(changed_outside, 0u);
     EXPECT_LT(out->window->pixels(), size_t(80 * 60));  // the work is the region's, not the frame's
-    size_t coarsest = 0;  // the 2×2 coarsest level in one pass per cycle
-    for (const auto& p : out->profile.passes) coarsest += p.name.rfind("poisson.coarsest.", 0) == 0;
-    EXPECT_EQ(coarsest, size_t(PoissonParams{}.cycles));
+    size_t shared = 0;  // per cycle: pre and post of the 8×6 and 4×3 levels, the 2×2 coarsest
+    for (const auto& p : out->profile.passes) shared += p.name.rfind("poisson.shared_sweeps.", 0) == 0;
+    EXPECT_EQ(shared, 5u * PoissonParams{}.cycles);
 }
 
 TEST_F(Poisson, PasteWritesOnlyTheRegionIntoTheCallersFrame) {

@@ -33,9 +33,12 @@ TEST(PoissonGraph, TheScheduleUnrollsIntoCheckedPassesThatAPasteKeepsAlive) {
         ASSERT_TRUE(ok.ok()) << ok.error().reason;
         const auto live = graph.live_pass_names();
         const ScheduleCost cost = schedule_cost({64, 44}, params);
-        EXPECT_EQ(cost.passes, 359u);  // 7 cycles × (5 levels × (8 sweeps + restrict + prolong) + coarsest) + 2
+        // 64×44 32×22 16×11 8×6 4×3 2×2: per cycle 3 levels × (8 sweeps + restrict + prolong), 2 small
+        // levels × (pre + post in one pass each + restrict + prolong), the coarsest in one; + setup, words.
+        EXPECT_EQ(cost.passes, 7u * (3 * 10 + 2 * 4 + 1) + 2);
         EXPECT_EQ(count_prefix(live, "poisson."), cost.passes + 1 + (warm ? 1 : 0));  // + paste (+ keep)
-        EXPECT_EQ(count_prefix(live, "poisson.coarsest."), size_t(params.cycles));
+        EXPECT_EQ(count_prefix(live, "poisson.shared_sweeps."), 5u * params.cycles);
+        EXPECT_EQ(count_prefix(live, "poisson.sweep."), 3u * 8u * params.cycles);
         EXPECT_EQ(count_prefix(live, "poisson.keep"), warm ? 1u : 0u);
         EXPECT_TRUE(graph.culled_pass_names().empty());
     }

@@ -1,19 +1,20 @@
 #version 460
-// The coarsest level's sweeps in one pass: one workgroup holds the whole level (at most
-// HEADON_POISSON_COARSEST_PIXELS pixels) in shared memory and runs `sweeps` damped Jacobi sweeps,
-// the same arithmetic as sweep.comp. On lavapipe a pass costs ~30–50 µs whatever its size
-// (measured: docs/performance.md, "Poisson blend"), so 16 tiny sweeps as 16 passes cost more than
-// the 32 barriers here. CPU reference: poisson::reference::jacobi_sweep, `sweeps` times.
+// Several sweeps of a small level in one pass: one workgroup holds the whole level (at most
+// HEADON_POISSON_SHARED_PIXELS pixels) in shared memory and runs `sweeps` damped Jacobi sweeps, the
+// same arithmetic as sweep.comp. On lavapipe a pass costs ~30–50 µs whatever its size (measured:
+// docs/performance.md, "Poisson blend"), so a small level's pre-, post- or coarsest sweeps as one
+// pass each cost less than as one pass per sweep. CPU reference: poisson::reference::jacobi_sweep,
+// `sweeps` times.
 #include "common/poisson_interface.h"
 
-layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
+layout(local_size_x = HEADON_POISSON_SHARED_PIXELS, local_size_y = 1, local_size_z = 1) in;
 layout(std430, binding = 0) readonly buffer Iterate { vec4 u[]; };
 layout(std430, binding = 1) readonly buffer System { vec4 system_in[]; };
 layout(std430, binding = 2) readonly buffer Couplings { vec4 couplings[]; };
 layout(std430, binding = 3) writeonly buffer Next { vec4 next[]; };
 layout(push_constant) uniform PushBlock { PoissonLevelPush pc; };
 
-shared vec4 level_u[HEADON_POISSON_COARSEST_PIXELS];
+shared vec4 level_u[HEADON_POISSON_SHARED_PIXELS];
 
 void main() {
     const uint i = gl_LocalInvocationID.x;
