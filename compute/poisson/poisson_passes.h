@@ -30,9 +30,10 @@
 //   name.words                 the level-0 iterate rounded to RGBA8 words of the window;
 //   name.keep                  (warm start given) u − source into the warm-start buffer.
 // Pre- and post-sweeps per level, coarsest sweeps and cycles come from PoissonParams. So the whole
-// solve is one submission with no CPU round trip; coarse levels only shrink the smooth error,
-// level 0's sweeps define the solution, which is the system's whatever the schedule (it converges to
-// it: the reference runs the same schedule, poisson_reference.h).
+// solve is one submission with no CPU round trip; coarse levels only shrink the smooth error, and
+// the fixed point of level 0's sweeps is the system's solution whatever the schedule. How close a
+// schedule gets is measured, not guaranteed: conformance poisson.residual / poisson.solve, and
+// docs/performance.md for cycles against residual.
 //
 // Warm start: a vec4 per frame pixel, xyz = the previous solution minus the previous source, w =
 // the serial (≥ 0) of the frame that wrote it. setup uses a pixel's xyz when its w equals
@@ -57,7 +58,8 @@ struct PoissonInputs {
     uint32_t frame_width = 0, frame_height = 0;
     graph::BufferHandle destination;  // RGBA8 words (engine/util/pixel_packing.h), frame-sized
     graph::BufferHandle source;       // RGBA8 words, frame-sized, in the destination's pixels
-    graph::BufferHandle mask;         // float per frame pixel, > 0 = in the region
+    graph::BufferHandle mask;         // float per frame pixel, > 0 = in the region (its value is not used
+                                      // as a weight: one guidance mode per solve)
     PoissonWindow window;             // check_window() holds; the region's pixels lie in it
     graph::BufferHandle warm;         // optional: frame-sized vec4 warm start (read, then written)
     float warm_serial_read = kNoSerial; // setup: the serial whose corrections to use
