@@ -105,6 +105,15 @@ std::vector<conformance::Check> check_poisson_kernels(gpu::Context& context, gra
         add_checks(checks, "eye.source", *eye, eye->system.level0.u, source, "640×480, eye 36×20, source gradients",
                    false);
 
+    const PoissonParams by_mask{.guidance = Guidance::by_mask};
+    auto ring_blender = PoissonBlender::create(context, by_mask, false);
+    auto ring = run_scene(**ring_blender, pool, make_blend_scene({.transition = 0.3, .seed = seed}));
+    if (!ring)
+        checks.push_back(failed("poisson.schedule.band.by_mask", ring.error().reason));
+    else
+        add_checks(checks, "band.by_mask", *ring, ring->system.level0.u, by_mask,
+                   "640×480 mouth, copied core, mixed outer 30 % (mask 0.5)", false);
+
     const SceneSpec edge{.width = 37, .height = 23, .centre = {6.0, 19.0}, .radii = {12.0, 8.0}, .seed = seed + 1};
     auto edge_run = run_scene(**eye_blender, pool, make_blend_scene(edge));
     if (!edge_run)

@@ -17,7 +17,8 @@
 // Scenes: mouth.mixed (640×480, a 60×40 mouth, mixed gradients, cold start), eye.source (the
 // 36×20 eye of the same frame, source gradients), warm.mouth (the next frame: the mouth's content
 // moved by (2, 1) px, warm-started from the previous call's correction; the schedule's reference
-// starts from the GPU's previous correction), edge.source (37×23, a region cut by the left and
+// starts from the GPU's previous correction), band.by_mask (the mouth with a copied core and a
+// mixed band, mask 0.5, over its outer 30 %), edge.source (37×23, a region cut by the left and
 // bottom edges of the frame: the Neumann edge).
 #include <cstdint>
 #include <vector>

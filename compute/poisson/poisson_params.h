@@ -11,6 +11,9 @@ namespace headon::poisson {
 enum class Guidance : uint32_t {
     mixed = HEADON_POISSON_GUIDANCE_MIXED,    // per pair and channel the stronger of source/destination
     source = HEADON_POISSON_GUIDANCE_SOURCE,  // the source's gradients only ("seamless cloning")
+    // paper §6.2's two masks in one: copied (source gradients) where both pixels of a pair have
+    // mask ≥ 1, mixed at every other pair (a band of mask values in (0, 1), the region's edge)
+    by_mask = HEADON_POISSON_GUIDANCE_BY_MASK,
 };
 
 struct PoissonParams {

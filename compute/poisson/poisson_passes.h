@@ -11,7 +11,8 @@
 //     |N_p|·f_p − Σ_{q ∈ N_p} f_q = Σ_{q ∈ N_p} v_pq,
 // with f_q = f*_q at fixed q, and the guidance, in whole levels, with g the source:
 //     source:  v_pq = g_p − g_q
-//     mixed:   v_pq = f*_p − f*_q  if |f*_p − f*_q| > |g_p − g_q|,  else g_p − g_q.
+//     mixed:   v_pq = f*_p − f*_q  if |f*_p − f*_q| > |g_p − g_q|,  else g_p − g_q;
+//     by mask: source where mask(p) ≥ 1 and mask(q) ≥ 1 (copied), mixed at every other pair.
 // Neighbours missing at the frame's edge drop out (a Neumann boundary there), so a region that
 // touches the edge is still well posed as long as some fixed pixel borders it.
 //
@@ -58,8 +59,8 @@ struct PoissonInputs {
     uint32_t frame_width = 0, frame_height = 0;
     graph::BufferHandle destination;  // RGBA8 words (engine/util/pixel_packing.h), frame-sized
     graph::BufferHandle source;       // RGBA8 words, frame-sized, in the destination's pixels
-    graph::BufferHandle mask;         // float per frame pixel, > 0 = in the region (its value is not used
-                                      // as a weight: one guidance mode per solve)
+    graph::BufferHandle mask;         // float per frame pixel, > 0 = in the region; Guidance::by_mask
+                                      // also reads ≥ 1 = copied, (0, 1) = mixed band
     PoissonWindow window;             // check_window() holds; the region's pixels lie in it
     graph::BufferHandle warm;         // optional: frame-sized vec4 warm start (read, then written)
     float warm_serial_read = kNoSerial; // setup: the serial whose corrections to use

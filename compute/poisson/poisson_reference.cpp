@@ -74,8 +74,9 @@ Result<System> build_system(const Image<glm::u8vec3>& destination, const Image<g
                     qy >= int(window.y + window.height))
                     unknown = false;  // a neighbour outside the window: p is fixed
                 const glm::ivec3 dd = dp - levels(destination.at(qx, qy)), ds = sp - levels(source.at(qx, qy));
-                for (int c = 0; c < 3; ++c)
-                    b[c] += guidance == Guidance::mixed && std::abs(dd[c]) > std::abs(ds[c]) ? dd[c] : ds[c];
+                const bool copy = guidance == Guidance::source ||
+                                  (guidance == Guidance::by_mask && mask.at(x, y) >= 1.0f && mask.at(qx, qy) >= 1.0f);
+                for (int c = 0; c < 3; ++c) b[c] += !copy && std::abs(dd[c]) > std::abs(ds[c]) ? dd[c] : ds[c];
             }
             if (!unknown) continue;
             l.system[i] = glm::dvec4(glm::dvec3(b), double(n));

@@ -54,7 +54,8 @@ BlendScene make_blend_scene(const SceneSpec& s) {
             const glm::dvec3 lit = skin * (1.0 + 0.1 * glm::dot(uv - 0.5, light)) + cast;
             const glm::dvec2 q = (p - s.centre - s.content_shift) / s.radii;
             scene.source.at(x, y) = to_levels(content(s.region, q, lit));
-            if (glm::length((p - s.centre) / s.radii) <= 1.0) scene.mask.at(x, y) = 1.0f;
+            const double r = glm::length((p - s.centre) / s.radii);
+            if (r <= 1.0) scene.mask.at(x, y) = r > 1.0 - s.transition ? 0.5f : 1.0f;
         }
     return scene;
 }

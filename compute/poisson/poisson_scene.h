@@ -26,6 +26,7 @@ struct SceneSpec {
     glm::dvec2 centre{320.0, 340.0};  // the region's centre (pixels)
     glm::dvec2 radii{30.0, 20.0};     // its half axes: a mouth ~60×40 px, an eye ~36×20 px
     glm::dvec2 content_shift{0.0};    // moves the inserted content (not the lighting): the next frame
+    double transition = 0.0;          // mask 0.5 (not 1) over the outer part r > 1 − transition
     uint32_t seed = 1;
 };
 

@@ -13,9 +13,12 @@
 HEADON_SHADER_NAMESPACE_BEGIN
 
 // Which guidance field: per neighbour pair and channel the stronger of the source's and the
-// destination's difference (Pérez et al. 2003, eq. 13), or the source's alone (eq. 11).
+// destination's difference (Pérez et al. 2003, eq. 13), or the source's alone (eq. 11), or by the
+// mask: the source's between two pixels whose mask is ≥ 1 (copied), mixed at every other pair
+// (a transition band of mask values in (0, 1), and the region's edge).
 #define HEADON_POISSON_GUIDANCE_MIXED 0u
 #define HEADON_POISSON_GUIDANCE_SOURCE 1u
+#define HEADON_POISSON_GUIDANCE_BY_MASK 2u
 
 // poisson/setup_cold, poisson/setup_warm, poisson/keep, poisson/paste: the level-0 window in the frame.
 struct PoissonFramePush {

@@ -24,12 +24,15 @@ layout(push_constant) uniform PushBlock { PoissonFramePush pc; };
 
 ivec3 levels(uint word) { return ivec3(word & 0xFFu, (word >> 8) & 0xFFu, (word >> 16) & 0xFFu); }
 
-// The guidance of the pair (p, q) for one neighbour, 0 when the neighbour does not exist.
-ivec3 guidance(ivec3 dp, ivec3 sp, uint q, bool exists) {
+// The guidance of the pair (p, q) for one neighbour, 0 when the neighbour does not exist; `copied_p`:
+// p's mask is ≥ 1 (by-mask guidance copies the source's gradient where q's is too).
+ivec3 guidance(ivec3 dp, ivec3 sp, uint q, bool exists, bool copied_p) {
     const ivec3 dd = dp - levels(destination[q]);
     const ivec3 ds = sp - levels(source[q]);
     const ivec3 mixed = mix(ds, dd, greaterThan(abs(dd), abs(ds)));
-    return exists ? (pc.guidance == HEADON_POISSON_GUIDANCE_MIXED ? mixed : ds) : ivec3(0);
+    const bool copy = pc.guidance == HEADON_POISSON_GUIDANCE_SOURCE ||
+                      (pc.guidance == HEADON_POISSON_GUIDANCE_BY_MASK && copied_p && mask[q] >= 1.0);
+    return exists ? (copy ? ds : mixed) : ivec3(0);
 }
 
 void main() {
@@ -44,10 +47,12 @@ void main() {
     const uint up = has_up ? p - pc.frame_width : p, down = has_down ? p + pc.frame_width : p;
     const bool window_holds_neighbours = (!has_left || w.x > 0u) && (!has_right || w.x + 1u < pc.window_width) &&
                                          (!has_up || w.y > 0u) && (!has_down || w.y + 1u < pc.window_height);
-    const bool unknown = mask[p] > 0.0 && window_holds_neighbours;
+    const float mp = mask[p];
+    const bool unknown = mp > 0.0 && window_holds_neighbours;
     const ivec3 dp = levels(destination[p]), sp = levels(source[p]);
-    const ivec3 b = guidance(dp, sp, left, has_left) + guidance(dp, sp, right, has_right) +
-                    guidance(dp, sp, up, has_up) + guidance(dp, sp, down, has_down);
+    const bool copied = mp >= 1.0;
+    const ivec3 b = guidance(dp, sp, left, has_left, copied) + guidance(dp, sp, right, has_right, copied) +
+                    guidance(dp, sp, up, has_up, copied) + guidance(dp, sp, down, has_down, copied);
     const float n = float(uint(has_left) + uint(has_right) + uint(has_up) + uint(has_down));
     const uint i = w.y * pc.window_width + w.x;
     system_out[i] = unknown ? vec4(vec3(b), n) : vec4(0.0);

@@ -40,7 +40,7 @@ TEST_F(Poisson, BlendConformsToTheCpuReference) {
     graph::TransientPool pool(gpu_context());
     for (uint32_t seed : {1u, 2u}) {
         const auto checks = check_poisson_kernels(gpu_context(), pool, seed);
-        ASSERT_EQ(checks.size(), 9u);
+        ASSERT_EQ(checks.size(), 11u);
         for (const auto& c : checks) {
             EXPECT_TRUE(c.passed) << c.name << ": max " << c.max_err << " rms " << c.rms_err << " tol " << c.tolerance
                                   << " " << c.detail;

@@ -148,6 +148,35 @@ TEST(PoissonReference, MixedOverAFlatDestinationIsTheSourceGuidance) {
     for (size_t i = 0; i < mixed.level0.system.size(); ++i) EXPECT_EQ(mixed.level0.system[i], plain.level0.system[i]);
 }
 
+TEST(PoissonReference, ByMaskCopiesBetweenFullPixelsAndMixesElsewhere) {
+    BlendScene scene = make_blend_scene({.width = 96, .height = 72, .centre = {48, 36}, .radii = {20, 14}});
+    auto system = [&](Guidance g) { return build(scene.destination, scene.source, scene.mask, g).level0.system; };
+    // Mask 0.5 everywhere inside: a band throughout, so every pair mixes.
+    for (auto& m : scene.mask.pixels) m = m > 0.0f ? 0.5f : 0.0f;
+    EXPECT_EQ(system(Guidance::by_mask), system(Guidance::mixed));  // a band everywhere: mixed
+    // A copied core with a band: core pairs equal the source's, band pairs the mixed ones.
+    scene = make_blend_scene({.width = 96, .height = 72, .centre = {48, 36}, .radii = {20, 14}, .transition = 0.3});
+    const auto by_mask = system(Guidance::by_mask), source = system(Guidance::source), mixed = system(Guidance::mixed);
+    const auto window = *region_window(scene.mask, 2);
+    size_t core = 0, band = 0, differs = 0;
+    for (uint32_t y = 1; y + 1 < window.height; ++y)
+        for (uint32_t x = 1; x + 1 < window.width; ++x) {
+            const int fx = int(window.x + x), fy = int(window.y + y);
+            const size_t i = size_t(y) * window.width + x;
+            bool all_full = scene.mask.at(fx, fy) >= 1.0f, none_full = scene.mask.at(fx, fy) < 1.0f;
+            for (const glm::ivec2 o : {glm::ivec2(-1, 0), glm::ivec2(1, 0), glm::ivec2(0, -1), glm::ivec2(0, 1)}) {
+                all_full = all_full && scene.mask.at(fx + o.x, fy + o.y) >= 1.0f;
+                none_full = none_full && scene.mask.at(fx + o.x, fy + o.y) < 1.0f;
+            }
+            if (all_full) core += 1, differs += by_mask[i] != source[i];
+            if (none_full && scene.mask.at(fx, fy) > 0.0f) band += 1, differs += by_mask[i] != mixed[i];
+        }
+    EXPECT_GT(core, 300u);
+    EXPECT_GT(band, 100u);
+    EXPECT_EQ(differs, 0u);
+    EXPECT_NE(source, mixed);  // the scene tells the two apart
+}
+
 TEST(PoissonReference, TheMultigridScheduleConvergesToTheExactSolutionFasterThanJacobi) {
     const BlendScene scene = make_blend_scene({});
     const reference::System sys = build(scene.destination, scene.source, scene.mask, Guidance::mixed);
