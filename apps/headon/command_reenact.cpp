@@ -30,7 +30,7 @@ void print_reenact_help() {
         "\n"
         "The rig's target does what the source does: the source's head pose, torso, expression and gaze\n"
         "are tracked, carried onto the target's skeleton and blendshapes, and the target's video is\n"
-        "re-rendered (video-based rendering).\n"
+        "re-rendered (video-based rendering), the source's mouth interior blended in.\n"
         "\n"
         "  --rig RIGDIR          the target's rig (`headon calibrate`)\n"
         "  --source DIR          an RGB-D sequence of the source (registered colour and depth)\n"
@@ -45,7 +45,8 @@ void print_reenact_help() {
         "  --smooth              temporal smoothing of the transferred motion (one frame of latency)\n"
         "  --reference frontal|source   where the target stands when the source is at its first frame:\n"
         "                        its own frontal frame (default) or placed on the source (self-reenactment)\n"
-        "  --no-torso --no-head --no-expression --no-gaze   leave that part of the target as it is\n"
+        "  --no-torso --no-head --no-expression --no-gaze --no-mouth   leave that part of the target as it is\n"
+        "                        (the mouth: the source's mouth interior, Poisson-blended into the target's)\n"
         "  --landmarks dlib|truth   the source's 68 landmarks (default dlib)\n"
         "  --face-model FILE     the converted face model (else --ict TARBALL is converted, ~20 s)");
 }

@@ -21,6 +21,7 @@ int read_reenact_options(Args& args, const char* command, ReenactOptions& option
     options.params.toggles.head = !args.flag("--no-head");
     options.params.toggles.expression = !args.flag("--no-expression");
     options.params.gaze = !args.flag("--no-gaze");
+    options.params.mouth = !args.flag("--no-mouth");
     const std::string reference = args.value("--reference").value_or("frontal");
     if (options.landmarks != "dlib" && options.landmarks != "truth") {
         std::fprintf(stderr, "headon %s: --landmarks must be dlib or truth, not %s\n", command, quoted(fs::path(options.landmarks)).c_str());
@@ -102,6 +103,7 @@ nlohmann::ordered_json reenact_line(const reenact::ReenactedFrame& frame) {
     if (!frame.face_tracked) r["face_lost"] = frame.lost_reason;
     r["head_residual_mm"] = 1000.0 * frame.transfer.head_residual_m;
     r["face_turn_error_deg"] = frame.transfer.face_turn_error_deg;
+    r["mouth_inserted"] = frame.mouth_inserted;
     r["tracking_ms"] = frame.times.tracking_ms;
     r["transfer_ms"] = frame.times.transfer_ms;
     r["synthesis_ms"] = frame.times.synthesis_ms;

@@ -27,7 +27,7 @@ struct ReenactOptions {
 };
 
 // Reads --rig, --source, --frames, --smooth, --reference, --no-torso/--no-head/--no-expression/
-// --no-gaze, --landmarks, --face-model, --ict. Returns 0, or the exit status (2) after a message.
+// --no-gaze/--no-mouth, --landmarks, --face-model, --ict. Returns 0, or the exit status (2) after a message.
 int read_reenact_options(Args& args, const char* command, ReenactOptions& options);
 
 struct SourceInput {

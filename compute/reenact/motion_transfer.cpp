@@ -80,6 +80,7 @@ Result<MotionTransfer> MotionTransfer::create(const io::RigBundle& rig, Transfer
 
 glm::dmat4 MotionTransfer::skinned_face_motion(const body::RigPose& pose) const {
     const auto joints = body::reference::joint_transforms(m_skeleton, pose);
+    if (m_face_rest.size() < 3) return joints[size_t(io::JointId::head)];
     std::vector<glm::dvec3> moved(m_face_rest.size());
     for (size_t i = 0; i < m_face_rest.size(); ++i) {
         glm::dvec3 p(0.0);

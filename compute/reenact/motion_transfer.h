@@ -88,11 +88,14 @@ public:
         return head_to_camera * m_face_inverse * glm::inverse(m_frontal_head) * m_frontal_torso;
     }
     const glm::dmat4& frontal_torso() const { return m_frontal_torso; }
+    // E above: the best rigid motion (proxy → depth camera) of the face's skinned vertices at a pose,
+    // where the rendered face is; the head joint's G_head for a rig without a face mask.
+    glm::dmat4 skinned_face_motion(const body::RigPose& pose) const;
 
 private:
     MotionTransfer() = default;
     glm::dmat4 part_motion(const glm::dmat4& delta, const glm::dmat4& reference, const glm::dvec3& joint) const;
-    glm::dmat4 skinned_face_motion(const body::RigPose& pose) const;  // E above
+
 
     io::Skeleton m_skeleton;
     TransferReference m_reference = TransferReference::target_frontal;

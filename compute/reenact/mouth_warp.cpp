@@ -44,6 +44,7 @@ std::optional<shader::MouthWarpGeometry> mouth_warp_geometry(const LipPolygon& t
     put(push.target, target, tc, params.enlarge);
     put(push.source, source, sc, params.enlarge);
     push.centres = glm::vec4(float(tc.x), float(tc.y), float(sc.x), float(sc.y));
+    push.inner = glm::vec4(float(1.0 / params.enlarge), 0.0f, 0.0f, 0.0f);
     push.width = uint32_t(width), push.height = uint32_t(height);
     push.source_width = uint32_t(source_width), push.source_height = uint32_t(source_height);
     double x0 = 1e30, y0 = 1e30, x1 = -1e30, y1 = -1e30;
@@ -58,21 +59,26 @@ std::optional<shader::MouthWarpGeometry> mouth_warp_geometry(const LipPolygon& t
     return push;
 }
 
-BufferHandle add_mouth_warp(FrameGraph& graph, BufferHandle source_words, const shader::MouthWarpGeometry& push) {
-    const gpu::ComputePipeline* pipeline = graph.compute_pipeline(passes::storage_buffers_pipeline("reenact/mouth_warp", 3, 0));
+MouthWarpOutput add_mouth_warp(FrameGraph& graph, BufferHandle source_words, const shader::MouthWarpGeometry& push) {
+    const gpu::ComputePipeline* pipeline = graph.compute_pipeline(passes::storage_buffers_pipeline("reenact/mouth_warp", 4, 0));
     struct Clear {
-        BufferHandle out;
+        BufferHandle out, mask;
     };
     const Clear& clear = graph.add_pass<Clear>(
         "reenact.mouth_clear", PassKind::transfer,
         [&](PassBuilder& b, Clear& d) {
             d.out = b.write(b.create_buffer({.size = uint64_t(push.width) * push.height * 4, .name = "reenact.mouth_warped"}),
                             Access::transfer_write);
+            d.mask = b.write(b.create_buffer({.size = uint64_t(push.width) * push.height * 4, .name = "reenact.mouth_mask"}),
+                             Access::transfer_write);
         },
-        [](const Clear& d, PassContext& ctx) { ctx.fill_buffer(d.out, 0); });
+        [](const Clear& d, PassContext& ctx) {
+            ctx.fill_buffer(d.out, 0);
+            ctx.fill_buffer(d.mask, 0);  // 0.0f
+        });
     const BufferHandle geometry = graph.upload_new_buffer("reenact.mouth_geometry", &push, sizeof(push));
     struct Warp {
-        BufferHandle geometry, source, out;
+        BufferHandle geometry, source, out, mask;
     };
     const Warp& warp = graph.add_pass<Warp>(
         "reenact.mouth_warp", PassKind::compute,
@@ -80,17 +86,20 @@ BufferHandle add_mouth_warp(FrameGraph& graph, BufferHandle source_words, const 
             d.geometry = b.read(geometry);
             d.source = b.read(source_words);
             d.out = b.write(clear.out, Access::storage_read_write);  // outside the box: the clear's zeros
+            d.mask = b.write(clear.mask, Access::storage_read_write);
         },
         [pipeline, push](const Warp& d, PassContext& ctx) {
-            ctx.dispatch(pipeline, {d.geometry, d.source, d.out}, nullptr, 0, {(push.box_w + 7) / 8, (push.box_h + 7) / 8, 1});
+            ctx.dispatch(pipeline, {d.geometry, d.source, d.out, d.mask}, nullptr, 0, {(push.box_w + 7) / 8, (push.box_h + 7) / 8, 1});
         });
-    return warp.out;
+    return {warp.out, warp.mask};
 }
 
 namespace reference {
 
-std::vector<uint32_t> mouth_warp(const std::vector<uint32_t>& source_words, const shader::MouthWarpGeometry& push) {
+std::vector<uint32_t> mouth_warp(const std::vector<uint32_t>& source_words, const shader::MouthWarpGeometry& push,
+                                 std::vector<float>* mask) {
     std::vector<uint32_t> out(size_t(push.width) * push.height, 0u);
+    if (mask) mask->assign(out.size(), 0.0f);
     const glm::dvec2 c(push.centres.x, push.centres.y), sc(push.centres.z, push.centres.w);
     auto fetch = [&](int x, int y) {
         x = std::clamp(x, 0, int(push.source_width) - 1), y = std::clamp(y, 0, int(push.source_height) - 1);
@@ -114,6 +123,7 @@ std::vector<uint32_t> mouth_warp(const std::vector<uint32_t>& source_words, cons
                 uint32_t word = 255u << 24;
                 for (int ch = 0; ch < 3; ++ch) word |= uint32_t(std::clamp(std::round(colour[ch]), 0.0, 255.0)) << (8 * ch);
                 out[size_t(y) * push.width + x] = word;
+                if (mask) (*mask)[size_t(y) * push.width + x] = u + v <= double(push.inner.x) ? 1.0f : 0.5f;
                 break;
             }
         }

@@ -35,14 +35,20 @@ std::optional<shader::MouthWarpGeometry> mouth_warp_geometry(const LipPolygon& t
                                                          int height, int source_width, int source_height,
                                                          const MouthWarpParams& params = {});
 
-// `source_words`: the source frame, RGBA8 words (R in the low byte). Returns width × height RGBA8
-// words: the warped source colour with alpha 255 inside the target's fan, 0 elsewhere.
-graph::BufferHandle add_mouth_warp(graph::FrameGraph& graph, graph::BufferHandle source_words, const shader::MouthWarpGeometry& push);
+struct MouthWarpOutput {
+    graph::BufferHandle warped;  // width × height RGBA8 words: the source's colour, alpha 255 inside the fan
+    graph::BufferHandle mask;    // width × height floats: 1 inside the detected inner lips, 0.5 in the enlarged band, 0 outside
+};
+
+// `source_words`: the source frame, RGBA8 words (R in the low byte).
+MouthWarpOutput add_mouth_warp(graph::FrameGraph& graph, graph::BufferHandle source_words, const shader::MouthWarpGeometry& push);
 
 namespace reference {
 // The same in double precision (a pixel exactly on a fan edge may fall to either side: the
 // conformance check compares the pixels both call inside and counts the others).
-std::vector<uint32_t> mouth_warp(const std::vector<uint32_t>& source_words, const shader::MouthWarpGeometry& push);
+// `mask`, when given, receives the mask as the pass writes it.
+std::vector<uint32_t> mouth_warp(const std::vector<uint32_t>& source_words, const shader::MouthWarpGeometry& push,
+                                 std::vector<float>* mask = nullptr);
 }  // namespace reference
 
 }  // namespace headon::reenact

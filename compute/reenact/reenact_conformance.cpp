@@ -40,16 +40,21 @@ std::vector<conformance::Check> check_reenact_kernels(gpu::Context& context, gra
         const auto push = mouth_warp_geometry(target, from, k_out_w, k_out_h, k_source_w, k_source_h);
         if (!push) return {{"reenact.mouth_warp", INFINITY, INFINITY, 1, false, "levels", "the procedural mouth was not open"}};
         std::vector<uint32_t> gpu;
+        std::vector<float> gpu_mask;
         auto ran = gpu_run::run_once(context, pool, [&](graph::FrameGraph& graph) {
             const auto words = gpu_run::upload(graph, "reenact.conformance.source", source);
-            gpu_run::read_into(graph, "reenact.conformance.warped", add_mouth_warp(graph, words, *push), gpu);
+            const MouthWarpOutput warp = add_mouth_warp(graph, words, *push);
+            gpu_run::read_into(graph, "reenact.conformance.warped", warp.warped, gpu);
+            gpu_run::read_into(graph, "reenact.conformance.mask", warp.mask, gpu_mask);
         });
-        if (!ran || gpu.size() != size_t(k_out_w) * k_out_h)
+        if (!ran || gpu.size() != size_t(k_out_w) * k_out_h || gpu_mask.size() != gpu.size())
             return {{"reenact.mouth_warp", INFINITY, INFINITY, 1, false, "levels", ran ? "the GPU returned the wrong size" : ran.error().reason}};
-        const std::vector<uint32_t> expected = reference::mouth_warp(source, *push);
+        std::vector<float> expected_mask;
+        const std::vector<uint32_t> expected = reference::mouth_warp(source, *push, &expected_mask);
         for (size_t i = 0; i < expected.size(); ++i) {
             const bool in_cpu = (expected[i] >> 24) != 0, in_gpu = (gpu[i] >> 24) != 0;
-            if (in_cpu != in_gpu) ++one_sided;
+            if (in_cpu != in_gpu || (in_cpu && expected_mask[i] != gpu_mask[i])) ++one_sided;
+            if (!in_gpu && gpu_mask[i] != 0.0f) colour_err.add(255.0);  // a mask outside the fan
             if (!in_cpu || !in_gpu) continue;
             ++inside;
             for (int ch = 0; ch < 3; ++ch)
@@ -59,7 +64,7 @@ std::vector<conformance::Check> check_reenact_kernels(gpu::Context& context, gra
     if (double(one_sided) > 0.005 * double(std::max<size_t>(inside, 1))) colour_err.add(255.0);
     return {colour_err.check("reenact.mouth_warp", 1.0, "levels",
                              std::to_string(inside) + " pixels inside on both sides in 3 scenes, " + std::to_string(one_sided) +
-                                 " inside on one side only")};
+                                 " inside (or in the copied core) on one side only")};
 }
 
 }  // namespace headon::reenact

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "compute/reenact/body_alignment.h"
+#include "engine/util/pixel_packing.h"
 #include "engine/util/quoted.h"
 
 namespace headon::reenact {
@@ -36,6 +37,14 @@ Result<std::unique_ptr<Reenactor>> Reenactor::create(gpu::Context& context, cons
     auto renderer = vbr::Renderer::create(context, r->m_rig);
     if (!renderer) return renderer.error();
     r->m_renderer = std::move(*renderer);
+    if (params.mouth) {
+        auto face = TargetFace::create(model, r->m_rig);
+        if (!face) return face.error();
+        r->m_target_face = std::move(*face);
+        auto mouth = MouthInsertion::create(context, uint32_t(rig.colour.width), uint32_t(rig.colour.height), params.mouth_insertion);
+        if (!mouth) return mouth.error();
+        r->m_mouth = std::move(*mouth);
+    }
     return r;
 }
 
@@ -70,20 +79,29 @@ Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<
         if (tracked->gaze->closed) frame.params.eyes_closed = true;
         else if (tracked->gaze->valid) frame.params.gaze_class = tracked->gaze->gaze_class;
     }
+    Pending pending;
+    if (m_mouth && points) {
+        LipPolygon lips;
+        for (size_t k = 0; k < lips.size(); ++k) lips[k] = (*points)[60 + k];
+        pending.source_lips = lips;
+        pending.source = colour;
+    }
     if (m_params.smoothing) {
         std::optional<vbr::FrameParams> ready = m_smoother.push(frame.params);
         frame.times.transfer_ms = ms_since(start);
-        m_pending.push_back(std::move(frame));
+        pending.frame = std::move(frame);
+        m_pending.push_back(std::move(pending));
         if (!ready) return std::optional<ReenactedFrame>();
-        ReenactedFrame out = std::move(m_pending.front());
+        Pending out = std::move(m_pending.front());
         m_pending.pop_front();
-        out.params = *ready;
+        out.frame.params = *ready;
         auto rendered = render(std::move(out));
         if (!rendered) return rendered.error();
         return std::optional<ReenactedFrame>(std::move(*rendered));
     }
     frame.times.transfer_ms = ms_since(start);
-    auto rendered = render(std::move(frame));
+    pending.frame = std::move(frame);
+    auto rendered = render(std::move(pending));
     if (!rendered) return rendered.error();
     return std::optional<ReenactedFrame>(std::move(*rendered));
 }
@@ -91,24 +109,43 @@ Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<
 Result<std::optional<ReenactedFrame>> Reenactor::finish() {
     std::optional<vbr::FrameParams> last = m_smoother.finish();
     if (!last || m_pending.empty()) return std::optional<ReenactedFrame>();
-    ReenactedFrame out = std::move(m_pending.front());
+    Pending out = std::move(m_pending.front());
     m_pending.clear();
-    out.params = *last;
+    out.frame.params = *last;
     auto rendered = render(std::move(out));
     if (!rendered) return rendered.error();
     return std::optional<ReenactedFrame>(std::move(*rendered));
 }
 
-Result<ReenactedFrame> Reenactor::render(ReenactedFrame frame) {
+Result<ReenactedFrame> Reenactor::render(Pending pending) {
+    ReenactedFrame& frame = pending.frame;
     const auto start = std::chrono::steady_clock::now();
-    auto rendered = m_renderer->render(m_pool, frame.params.pose, vbr::RenderMode::video, false, m_params.output_depth);
+    vbr::FramePasses post;
+    if (m_mouth && !pending.source_lips) m_mouth->skip();
+    if (m_mouth && pending.source_lips) {
+        const landmarks::LandmarkPoints target =
+            m_target_face->landmarks(m_transfer.skinned_face_motion(frame.params.pose), frame.params.pose.expression);
+        LipPolygon target_lips;
+        for (size_t k = 0; k < target_lips.size(); ++k) target_lips[k] = target[60 + k];
+        post = [&](graph::FrameGraph& graph, graph::BufferHandle frame_words) {
+            std::vector<uint32_t> source_words;
+            pack_rgba_words(pending.source, source_words);
+            const graph::BufferHandle source = graph.upload_new_buffer("reenact.source_words", source_words.data(),
+                                                                       source_words.size() * sizeof(uint32_t));
+            const graph::BufferHandle out = m_mouth->add(graph, frame_words, source, uint32_t(pending.source.width),
+                                                         uint32_t(pending.source.height), target_lips, *pending.source_lips);
+            frame.mouth_inserted = out != frame_words;
+            return out;
+        };
+    }
+    auto rendered = m_renderer->render(m_pool, frame.params.pose, vbr::RenderMode::video, false, m_params.output_depth, post);
     if (!rendered) return make_error("frame " + std::to_string(frame.source_frame) + ": " + rendered.error().reason);
     frame.colour = std::move(rendered->colour);
     frame.depth_mm = std::move(rendered->depth_mm);
     frame.synthesis_profile = rendered->profile;
     frame.times.synthesis_gpu_ms = rendered->profile.total_ms();
     frame.times.synthesis_ms = ms_since(start);
-    return frame;
+    return std::move(frame);
 }
 
 }  // namespace headon::reenact

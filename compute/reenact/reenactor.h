@@ -2,7 +2,8 @@
 // The reenactment of one source frame (issue 12, paper §6): the source tracked
 // (compute/facetrack/source_tracker.h), its motion transferred onto the target rig
 // (motion_transfer.h, optionally smoothed at one frame of latency: pose_smoothing.h), the target
-// re-rendered by video-based rendering (compute/vbr/renderer.h).
+// re-rendered by video-based rendering (compute/vbr/renderer.h), and the source's mouth interior
+// inserted by Poisson blending (mouth_insertion.h) in the renderer's graph.
 //
 // Not yet one frame graph: the tracker's stages and the renderer each submit their own, so the
 // stages' times below are measured per stage (GPU timestamps of each graph, and wall time).
@@ -11,7 +12,9 @@
 
 #include "compute/facetrack/source_tracker.h"
 #include "compute/reenact/motion_transfer.h"
+#include "compute/reenact/mouth_insertion.h"
 #include "compute/reenact/pose_smoothing.h"
+#include "compute/reenact/target_face.h"
 #include "compute/vbr/renderer.h"
 
 namespace headon::reenact {
@@ -20,6 +23,8 @@ struct ReenactParams {
     TransferReference reference = TransferReference::target_frontal;
     TransferToggles toggles;
     bool gaze = true;        // the rig's gaze class (or closed eyes) from the tracked gaze
+    bool mouth = true;       // the source's mouth interior inserted (mouth_insertion.h)
+    MouthInsertionParams mouth_insertion;
     bool smoothing = false;  // pose_smoothing.h: one frame of latency
     bool output_depth = false;  // ReenactedFrame::depth_mm (evaluation: re-tracking the output)
     facetrack::SourceTrackerParams tracking;
@@ -38,6 +43,7 @@ struct ReenactedFrame {
     vbr::FrameParams params;           // what the target was rendered with (frame = source_frame)
     TransferredPose transfer;
     bool face_tracked = false;
+    bool mouth_inserted = false;       // the target's mouth was open and the source's lips were found
     std::string lost_reason;
     Image<glm::u8vec3> colour;         // the target, the rig's colour camera's size
     Image<uint16_t> depth_mm;          // with output_depth: the deformed proxy's depth there
@@ -65,7 +71,13 @@ public:
 private:
     Reenactor(gpu::Context& context, const io::RigBundle& rig, const ReenactParams& params, MotionTransfer transfer)
         : m_context(context), m_rig(rig), m_params(params), m_transfer(std::move(transfer)), m_pool(context) {}
-    Result<ReenactedFrame> render(ReenactedFrame frame);
+    // A frame tracked and transferred, with what its mouth insertion needs from the source.
+    struct Pending {
+        ReenactedFrame frame;
+        Image<glm::u8vec3> source;           // kept only with the mouth on
+        std::optional<LipPolygon> source_lips;
+    };
+    Result<ReenactedFrame> render(Pending pending);
 
     gpu::Context& m_context;
     io::RigBundle m_rig;
@@ -76,7 +88,9 @@ private:
     std::unique_ptr<facetrack::SourceTracker> m_tracker;
     std::unique_ptr<vbr::Renderer> m_renderer;
     PoseSmoother m_smoother;
-    std::deque<ReenactedFrame> m_pending;  // with smoothing: tracked and transferred, not yet rendered
+    std::deque<Pending> m_pending;  // with smoothing: tracked and transferred, not yet rendered
+    std::optional<TargetFace> m_target_face;
+    std::optional<MouthInsertion> m_mouth;
 };
 
 }  // namespace headon::reenact

@@ -27,16 +27,13 @@ Result<TargetFace> TargetFace::create(const face::FaceModel& model, const io::Ri
     return t;
 }
 
-glm::dmat4 TargetFace::model_to_output(const body::RigPose& pose) const {
-    const auto joints = body::reference::joint_transforms(m_rig->mesh.skeleton, pose);
-    return m_rig->depth_to_colour * joints[size_t(io::JointId::head)] * m_face;
-}
+glm::dmat4 TargetFace::model_to_output(const glm::dmat4& face_motion) const { return m_rig->depth_to_colour * face_motion * m_face; }
 
-landmarks::LandmarkPoints TargetFace::landmarks(const body::RigPose& pose) const {
+landmarks::LandmarkPoints TargetFace::landmarks(const glm::dmat4& face_motion, const std::vector<double>& expression) const {
     facetrack::TrackedFace face;
     face.identity = m_identity;
-    face.expression = pose.expression.empty() ? std::vector<double>(m_model->expression_count, 0.0) : pose.expression;
-    face.model_to_camera = model_to_output(pose);
+    face.expression = expression.empty() ? std::vector<double>(m_model->expression_count, 0.0) : expression;
+    face.model_to_camera = model_to_output(face_motion);
     return facetrack::project_model_landmarks(*m_model, face, m_rig->colour);
 }
 

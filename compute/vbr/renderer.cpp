@@ -131,7 +131,7 @@ Result<std::array<graph::BufferHandle, part_count>> Renderer::import_keyframes(g
 }
 
 Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode,
-                                       bool with_field, bool with_depth) {
+                                       bool with_field, bool with_depth, const FramePasses& post) {
     const ImageSize size{uint32_t(m_rig.colour.width), uint32_t(m_rig.colour.height)};
     graph::FrameGraph graph(m_context, &pool);
     const body::DeformedBuffers deformed = m_deform.add_deformation(graph, pose);
@@ -178,6 +178,7 @@ Result<RenderedFrame> Renderer::render(graph::TransientPool& pool, const body::R
         const graph::BufferHandle extended = add_field_extension(graph, field, {size.width, size.height, part_count}, "vbr.extend");
         image = add_composite(graph, extended, *keyframes, background, size);
     }
+    if (post) image = post(graph, image);
     std::vector<uint32_t> words;
     graph.add_readback("vbr.frame.readback", image, [&words](const std::byte* data, size_t bytes) {
         words.resize(bytes / sizeof(uint32_t));

@@ -10,6 +10,7 @@
 // retrieved per part on the CPU (keyframe_retrieval.h) and uploaded only when a part's choice
 // changes; the rig's constant data is uploaded by the first frame.
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -43,6 +44,10 @@ struct RenderedFrame {
     Image<uint16_t> depth_mm;
 };
 
+// Passes a caller adds on the rendered frame (RGBA8 words, the colour camera's size) in the same
+// graph, before it is read back (the reenactment's mouth and eye insertion); returns its next version.
+using FramePasses = std::function<graph::BufferHandle(graph::FrameGraph& graph, graph::BufferHandle frame_words)>;
+
 class Renderer {
 public:
     // Errors name the rig's file: no keyframes, a missing body/neck/head mask, a background plate of
@@ -52,7 +57,7 @@ public:
     // Errors: a keyframe that cannot be read (named), the mesh mode for a proxy without vertex
     // colours, the graph failing.
     Result<RenderedFrame> render(graph::TransientPool& pool, const body::RigPose& pose, RenderMode mode,
-                                 bool with_field = false, bool with_depth = false);
+                                 bool with_field = false, bool with_depth = false, const FramePasses& post = {});
     const io::RigBundle& rig() const { return m_rig; }
 
 private:

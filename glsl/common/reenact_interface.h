@@ -14,6 +14,7 @@ struct MouthWarpGeometry {
     vec4 target[4];   // 8 points: xy, zw
     vec4 source[4];
     vec4 centres;     // xy: the target polygon's centre, zw: the source's
+    vec4 inner;       // x: 1 / enlargement (u + v below it: inside the polygon as detected), yzw: 0
     uint width;       // output size (RGBA8 words)
     uint height;
     uint source_width;
@@ -23,8 +24,8 @@ struct MouthWarpGeometry {
     uint box_w;
     uint box_h;
 };
-HEADON_CHECK_SIZE(MouthWarpGeometry, 176);
-HEADON_CHECK_OFFSET(MouthWarpGeometry, width, 144);
+HEADON_CHECK_SIZE(MouthWarpGeometry, 192);
+HEADON_CHECK_OFFSET(MouthWarpGeometry, width, 160);
 
 HEADON_SHADER_NAMESPACE_END
 

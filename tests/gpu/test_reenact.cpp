@@ -37,7 +37,7 @@ TEST_F(Reenact, MouthWarpOfAShiftedFanIsTheShiftedSource) {
     graph::TransientPool pool(gpu_context());
     std::vector<uint32_t> warped;
     auto ran = gpu_run::run_once(gpu_context(), pool, [&](graph::FrameGraph& graph) {
-        gpu_run::read_into(graph, "warped", reenact::add_mouth_warp(graph, gpu_run::upload(graph, "source", source), *push), warped);
+        gpu_run::read_into(graph, "warped", reenact::add_mouth_warp(graph, gpu_run::upload(graph, "source", source), *push).warped, warped);
     });
     ASSERT_TRUE(ran) << ran.error().reason;
     ASSERT_EQ(warped.size(), source.size());
