@@ -1,6 +1,6 @@
 # CMake glue for the Debian packages in debian-packages.txt.
 find_package(Vulkan 1.3 REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio quality)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio quality calib3d)  # calib3d: solvePnP (RGB-only face tracking start)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)

@@ -1,6 +1,7 @@
-// `headon track --sequence DIR [--out FILE.jsonl] [--rig RIGDIR] [--landmarks dlib|truth]
+// `headon track --sequence DIR [--rgb-only] [--out FILE.jsonl] [--rig RIGDIR] [--landmarks dlib|truth]
 //  [--frames N] [--groundtruth] [--json FILE]`: source tracking (issue 11) — face pose and
-// expression, torso, gaze and blinks per frame of an RGB-D sequence.
+// expression, torso, gaze and blinks per frame of an RGB-D sequence; of an RGB-only one (or with
+// --rgb-only) the face from the landmarks alone, gaze and blinks, no torso.
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -35,9 +36,11 @@ void print_track_help() {
         "\n"
         "Tracks the person in an RGB-D sequence: the face model's head pose and 53 expression weights\n"
         "(Gauss-Newton on the GPU against the depth and the 68 landmarks), the torso (a proxy from the\n"
-        "first 20 frames, then ICP), the gaze and blinks.\n"
+        "first 20 frames, then ICP), the gaze and blinks. Without depth (an RGB-only sequence, or\n"
+        "--rgb-only) the face is fitted to the 68 landmarks in 2-D and the torso is not tracked.\n"
         "\n"
-        "  --sequence DIR        an RGB-D sequence folder (registered colour and depth)\n"
+        "  --sequence DIR        a sequence folder: registered colour and depth, or colour only\n"
+        "  --rgb-only            ignore the sequence's depth (the default when it has none)\n"
         "  --out FILE.jsonl      per-frame parameters, one JSON object per line (docs/formats.md,\n"
         "                        \"Tracking output\"); with --rig, lines `headon render --params` reads\n"
         "  --rig RIGDIR          a target rig: its face placed where the tracked head is, the body\n"
@@ -46,7 +49,8 @@ void print_track_help() {
         "                        sequence's ground truth, to separate landmark from tracking error)\n"
         "  --frames N            only the first N frames\n"
         "  --groundtruth         evaluate against the sequence's ground truth (synthetic studio)\n"
-        "  --json FILE           the figures as JSON\n"
+        "  --json FILE           the figures as JSON (landmark_px_detector_mean and jitter_px_still:\n"
+        "                        the model's 68 landmarks against the detector's, without ground truth too)\n"
         "  --face-model FILE     the converted face model (else --ict TARBALL is converted, ~20 s)");
 }
 
@@ -95,6 +99,7 @@ int run_track(Args& args) {
     const std::string landmark_source = args.value("--landmarks").value_or("dlib");
     const auto frame_limit = args.integer("--frames", 1, 10'000'000);
     const bool groundtruth = args.flag("--groundtruth");
+    const bool rgb_only_asked = args.flag("--rgb-only");
     auto gpu = open_gpu(args, "track");
     if (!args.finish("track")) return 2;
     if (!sequence_dir) {
@@ -111,16 +116,30 @@ int run_track(Args& args) {
 
     auto sequence = io::open_sequence(*sequence_dir);
     if (!sequence) return fail(sequence.error().reason);
-    if (!sequence->info.depth || !sequence->info.depth->calibration || !sequence->info.color)
-        return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
-                    " needs colour and calibrated depth (RGB-only tracking is not built yet)");
-    const Intrinsics camera = sequence->info.depth->calibration->pinhole;
-    const bool registered = sequence->info.color->calibration && sequence->info.color->calibration->pinhole.width == camera.width &&
-                            sequence->info.color->calibration->pinhole.height == camera.height &&
-                            sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0);
-    if (!registered)
-        return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
-                    ": colour and depth are not one camera (registering them first is not built yet)");
+    if (!sequence->info.color)
+        return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) + " has no colour frames");
+    const bool has_depth = sequence->info.depth && sequence->info.depth->calibration;
+    const bool rgb_only = rgb_only_asked || !has_depth;
+    Intrinsics camera;
+    if (rgb_only) {
+        if (!sequence->info.color->calibration)
+            return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
+                        " has no colour intrinsics (RGB-only tracking needs them)");
+        camera = sequence->info.color->calibration->pinhole;
+        // The studio's ground truth is in the depth camera: only comparable when that is the colour's.
+        if (groundtruth && has_depth && !(sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0)))
+            return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
+                        ": --groundtruth with --rgb-only needs colour and depth to be one camera");
+    } else {
+        camera = sequence->info.depth->calibration->pinhole;
+        const bool registered = sequence->info.color->calibration &&
+                                sequence->info.color->calibration->pinhole.width == camera.width &&
+                                sequence->info.color->calibration->pinhole.height == camera.height &&
+                                sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0);
+        if (!registered)
+            return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
+                        ": colour and depth are not one camera (registering them first is not built yet)");
+    }
     std::optional<io::RigBundle> rig;
     std::optional<facetrack::RigMotion> rig_motion;
     if (rig_dir) {
@@ -139,7 +158,8 @@ int run_track(Args& args) {
     auto model_gpu = face::FaceModelGpu::create(*gpu, *model);
     if (!model_gpu) return fail(model_gpu.error().reason);
     facetrack::SourceTrackerParams params;
-    params.face.depth.depth_scale = float(sequence->info.depth->unit_m);
+    params.rgb_only = rgb_only;
+    if (has_depth) params.face.depth.depth_scale = float(sequence->info.depth->unit_m);
     auto tracker = facetrack::SourceTracker::create(*gpu, *model, *model_gpu, camera, params);
     if (!tracker) return fail(tracker.error().reason);
     if (rig && !rig->eyes_dir.empty()) {
@@ -166,6 +186,8 @@ int run_track(Args& args) {
 
     const size_t frames = std::min(sequence->frames.size(), size_t(frame_limit.value_or(int64_t(sequence->frames.size()))));
     std::vector<facetrack::SourceFrame> tracked;
+    std::vector<std::optional<landmarks::LandmarkPoints>> detected;  // per frame, for the detector agreement
+    const Image<uint16_t> no_depth;  // RGB-only: the depth is never read
     std::ostringstream lines;
     Progress progress("headon track: frame", frames);
     double wall_sum = 0, face_gpu_sum = 0;
@@ -195,6 +217,7 @@ int run_track(Args& args) {
             line["tracking"] = {{"face_tracked", false}, {"frame_error", frame.error().reason}};
             lines << line.dump() << '\n';
             tracked.push_back(std::move(lost));
+            detected.emplace_back();
             continue;
         }
         const auto start = std::chrono::steady_clock::now();
@@ -204,7 +227,7 @@ int run_track(Args& args) {
         } else {
             points = truth[f].landmarks_2d;
         }
-        auto result = (*tracker)->track(frame->color, frame->depth_raw, points);
+        auto result = (*tracker)->track(frame->color, rgb_only ? no_depth : frame->depth_raw, points);
         if (!result) return fail(result.error().reason);
         wall_sum += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         face_gpu_sum += result->face.gpu_ms;
@@ -239,6 +262,7 @@ int run_track(Args& args) {
                         result->face.dense_kept, result->face.dense_count,
                         result->torso ? (result->torso->lost ? "lost" : "tracked") : (result->torso_building ? "building" : "none"));
         tracked.push_back(std::move(*result));
+        detected.push_back(points);
     }
     if (out_path)
         if (auto ok = io::write_file_atomic(*out_path, lines.str()); !ok) return fail(ok.error().reason);
@@ -246,7 +270,8 @@ int run_track(Args& args) {
     nlohmann::json report = {{"frames", frames},
                              {"ms_per_frame", frames ? wall_sum / double(frames) : 0.0},
                              {"face_gpu_ms_per_frame", frames ? face_gpu_sum / double(frames) : 0.0},
-                             {"landmarks", landmark_source}};
+                             {"landmarks", landmark_source},
+                             {"rgb_only", rgb_only}};
     size_t face_lost = 0;
     for (const auto& f : tracked) face_lost += f.face.tracked ? 0 : 1;
     report["face_lost_frames"] = face_lost;
@@ -255,6 +280,22 @@ int run_track(Args& args) {
         nlohmann::json passes = nlohmann::json::object();
         for (const auto& [name, ms] : tracked.back().face.pass_ms) passes[name] = ms;
         report["last_frame_face_pass_ms"] = passes;
+    }
+    {
+        std::vector<facetrack::TrackedFace> faces;
+        for (const auto& f : tracked) faces.push_back(f.face);
+        const facetrack::DetectorAgreement a = facetrack::evaluate_against_detector(*model, camera, detected, faces);
+        report["landmark_px_detector_mean"] = a.landmark_px_mean;
+        report["landmark_px_detector_mean_17_67"] = a.landmark_px_mean_fixed;
+        report["still_frames"] = a.still_frames;
+        report["jitter_px_still"] = a.jitter_px;
+        report["detector_jitter_px_still"] = a.detector_jitter_px;
+        // Without ground truth the detector's landmarks are the reference (with it, the truth's below).
+        if (!groundtruth) report["landmark_px_mean"] = a.landmark_px_mean;
+        std::printf("landmarks: the model's 68 at %.2f px from the %s ones (17-67: %.2f px) over %zu frames; jitter on %zu "
+                    "still frames %.2f px per frame (the detector's %.2f)\n",
+                    a.landmark_px_mean, landmark_source.c_str(), a.landmark_px_mean_fixed, a.frames, a.still_frames,
+                    a.jitter_px, a.detector_jitter_px);
     }
     if (groundtruth) {
         const facetrack::SourceTrackEvaluation e = facetrack::evaluate_source_tracking(*model, camera, truth, tracked);

@@ -10,7 +10,9 @@
 #include "compute/depth/depth_upload.h"
 #include "compute/eval/trajectory_metrics.h"
 #include "compute/facefit/facefit_passes.h"
+#include "compute/facetrack/landmark_start.h"
 #include "compute/facetrack/track_passes.h"
+#include "compute/facetrack/track_rgb_passes.h"
 #include "engine/graph/frame_graph.h"
 
 namespace headon::facetrack {
@@ -56,26 +58,41 @@ FaceTracker::FaceTracker(gpu::Context& context, const face::FaceModel& model, fa
 Result<std::unique_ptr<FaceTracker>> FaceTracker::create(gpu::Context& context, const face::FaceModel& model,
                                                          face::FaceModelGpu& model_gpu, const Intrinsics& depth,
                                                          const FaceTrackParams& params) {
-    if (auto ok = depth::validate(params.depth, depth); !ok) return ok.error();
-    if (params.stages.empty() || params.start_stages.empty())
-        return make_error("face tracking: the parameters have no stages");
-    for (const auto* stages : {&params.stages, &params.start_stages})
-        for (const TrackStage& s : *stages)
-            if (s.level < 0 || s.level >= params.depth.levels || s.iterations < 1)
-                return make_error("face tracking: a stage's level must lie in [0, " + std::to_string(params.depth.levels) +
-                                  ") and it needs at least one iteration");
+    if (params.rgb_only) {
+        if (!(depth.fx > 0 && depth.fy > 0) || depth.width <= 0 || depth.height <= 0)
+            return make_error("face tracking: the colour camera's intrinsics are invalid");
+        if (params.rgb_stages.empty() || params.rgb_start_stages.empty())
+            return make_error("face tracking: the RGB-only parameters have no stages");
+        for (const auto* stages : {&params.rgb_stages, &params.rgb_start_stages})
+            for (const TrackStage& s : *stages)
+                if (s.iterations < 1 || !(s.landmark_px_weight > 0))
+                    return make_error("face tracking: an RGB-only stage needs at least one iteration and a landmark weight");
+    } else {
+        if (auto ok = depth::validate(params.depth, depth); !ok) return ok.error();
+        if (params.stages.empty() || params.start_stages.empty())
+            return make_error("face tracking: the parameters have no stages");
+        for (const auto* stages : {&params.stages, &params.start_stages})
+            for (const TrackStage& s : *stages)
+                if (s.level < 0 || s.level >= params.depth.levels || s.iterations < 1)
+                    return make_error("face tracking: a stage's level must lie in [0, " + std::to_string(params.depth.levels) +
+                                      ") and it needs at least one iteration");
+    }
     if (!facefit::tracker_layout_fits(model))
         return make_error("face tracking: the face model's " + std::to_string(model.expression_count) +
                           " expressions do not fit the tracker's rows of " + std::to_string(HEADON_TRACK_GROUPS) + " target groups");
     if (model.landmarks.multi_pie_68.size() != size_t(landmarks::kLandmarkCount))
         return make_error("face tracking: the face model has no 68 landmark vertices");
     std::unique_ptr<FaceTracker> t(new FaceTracker(context, model, model_gpu, depth, params));
-    t->m_dense = track_dense_vertices(model, params);
     for (size_t l = k_first_lifted; l < model.landmarks.multi_pie_68.size(); ++l)
         t->m_landmark_vertices.push_back(model.landmarks.multi_pie_68[l]);
-    // The constraints' vertices never change: uploaded with the first frame only.
-    std::vector<uint32_t> vertices = t->m_dense;
-    vertices.insert(vertices.end(), t->m_landmark_vertices.begin(), t->m_landmark_vertices.end());
+    // The constraints' vertices never change: uploaded with the first frame only. RGB-only: the 68
+    // landmark vertices (the jaw's too: a contour term); RGB-D: the dense ones, then landmarks 17–67.
+    std::vector<uint32_t> vertices = model.landmarks.multi_pie_68;
+    if (!params.rgb_only) {
+        t->m_dense = track_dense_vertices(model, params);
+        vertices = t->m_dense;
+        vertices.insert(vertices.end(), t->m_landmark_vertices.begin(), t->m_landmark_vertices.end());
+    }
     auto buffer = passes::PersistentBuffer::create(context, vertices.size() * sizeof(uint32_t), "facetrack.constraint_vertices");
     if (!buffer) return buffer.error();
     buffer->set(vertices);
@@ -99,8 +116,29 @@ std::optional<glm::dmat4> FaceTracker::rigid_start(const std::vector<glm::vec4>&
     return eval::align_rigid(from, to);
 }
 
+std::vector<glm::dvec3> FaceTracker::landmark_positions() const {
+    std::vector<glm::dvec3> out;
+    for (uint32_t v : m_model.landmarks.multi_pie_68) {
+        glm::dvec3 p(m_model.neutral[v]);
+        for (uint32_t t = 0; t < m_model.target_count(); ++t)
+            if (m_coefficients[t] != 0.0f) p += double(m_coefficients[t]) * m_model.delta(t, v);
+        out.push_back(p);
+    }
+    return out;
+}
+
+TrackedFace& FaceTracker::finish(TrackedFace& out, std::chrono::steady_clock::time_point wall_start) const {
+    out.model_to_camera = m_pose;
+    out.identity.assign(m_coefficients.begin(), m_coefficients.begin() + m_model.identity_count);
+    out.expression.assign(m_coefficients.begin() + m_model.identity_count,
+                          m_coefficients.begin() + m_model.identity_count + m_model.expression_count);
+    out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
+    return out;
+}
+
 Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
                                        const std::optional<landmarks::LandmarkPoints>& points) {
+    if (m_params.rgb_only) return track_rgb(points);
     const auto wall_start = std::chrono::steady_clock::now();
     TrackedFace out;
     out.dense_count = uint32_t(m_dense.size());
@@ -111,20 +149,11 @@ Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
     } else {
         lifted.assign(m_landmark_vertices.size(), glm::vec4(0.0f));
     }
-    // The parameters the tracker holds (this frame's when tracked, else the last good ones).
-    auto finish = [&]() {
-        out.model_to_camera = m_pose;
-        out.identity.assign(m_coefficients.begin(), m_coefficients.begin() + m_model.identity_count);
-        out.expression.assign(m_coefficients.begin() + m_model.identity_count,
-                              m_coefficients.begin() + m_model.identity_count + m_model.expression_count);
-        out.wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall_start).count();
-        return out;
-    };
     auto finish_lost = [&](std::string reason) {
         m_tracking = false;
         out.tracked = false;
         out.lost_reason = std::move(reason);
-        return finish();
+        return finish(out, wall_start);
     };
 
     const bool restart = !m_tracking;
@@ -192,7 +221,92 @@ Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
     if (identity_free) ++m_identity_frames;
     out.tracked = true;
     out.energy = state.accepted_energy;
-    return finish();
+    return finish(out, wall_start);
+}
+
+Result<TrackedFace> FaceTracker::track_rgb(const std::optional<landmarks::LandmarkPoints>& points) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    TrackedFace out;
+    auto finish_lost = [&](std::string reason) {
+        m_tracking = false;
+        out.tracked = false;
+        out.lost_reason = std::move(reason);
+        return finish(out, wall_start);
+    };
+    if (!points) return finish_lost("no face found by the landmark detector");
+    const bool restart = !m_tracking;
+    if (restart) {
+        // The current identity (the mean until it is estimated) with a neutral expression, placed by PnP.
+        std::fill(m_coefficients.begin() + m_model.identity_count, m_coefficients.end(), 0.0f);
+        const std::optional<LandmarkStart> start = landmark_pnp_start(landmark_positions(), *points, m_depth);
+        if (!start) return finish_lost("PnP found no pose for the landmarks (fewer than 6, or behind the camera)");
+        m_pose = start->model_to_camera;
+    }
+    out.restarted = restart;
+    const bool identity_free = m_identity_frames < m_params.identity_frames;
+
+    graph::FrameGraph graph(&m_context, &m_pool);
+    const face::FaceModelBuffers model_buffers = m_model_gpu.import(graph);
+    RgbTrackProblem problem;
+    problem.constraint_vertices = m_constraint_vertices->import(graph);
+    problem.landmarks = landmark_2d_records(*points, m_params);
+    problem.start_coefficients = m_coefficients;
+    shader::FaceFitState initial{};
+    initial.candidate_pose = glm::mat4(m_pose);
+    initial.accepted_pose = initial.candidate_pose;
+    facefit::SolveBuffers buffers = facefit::create_solve_buffers(
+        graph, initial, m_coefficients, identity_free ? facefit::full_fit_layout() : facefit::tracker_fit_layout(m_model));
+    add_face_tracking_rgb(graph, m_model, model_buffers, m_depth, problem, buffers,
+                          restart ? m_params.rgb_start_stages : m_params.rgb_stages, m_params, identity_free);
+    shader::FaceFitState state{};
+    graph.add_readback("readback.facetrack.state", buffers.state, [&state](const std::byte* data, size_t size) {
+        if (size >= sizeof(state)) std::memcpy(&state, data, sizeof(state));
+    });
+    if (auto ok = graph.compile(); !ok) return ok.error();
+    if (auto ok = graph.execute(); !ok) return ok.error();
+    out.gpu_ms = graph.profile().total_ms();
+    for (const char* prefix : {"face.", "facetrack.landmarks_2d", "facefit.jacobian", "facefit.normal_equations",
+                               "facefit.gram_sum", "facefit.solve"})
+        out.pass_ms.emplace_back(prefix, graph.profile().stage_ms(prefix));
+
+    const glm::dmat4 pose(state.accepted_pose);
+    bool finite = true;
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r) finite = finite && std::isfinite(pose[c][r]);
+    for (float v : state.accepted) finite = finite && std::isfinite(v);
+    if (!finite) return finish_lost("the solve diverged (non-finite parameters)");
+    const glm::dmat4 previous_pose = m_pose;
+    const std::vector<float> previous = m_coefficients;
+    m_pose = pose;
+    std::copy(state.accepted, state.accepted + HEADON_FACE_MAX_TARGETS, m_coefficients.begin());
+    // How far the model's fixed landmarks (17–67) stay from the detected ones.
+    const std::vector<glm::dvec3> vertices = landmark_positions();
+    double sum = 0;
+    size_t used = 0;
+    for (size_t l = k_first_lifted; l < vertices.size() && l < points->size(); ++l) {
+        const glm::dvec2 q = (*points)[l];
+        if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
+        const glm::dvec3 c(m_pose * glm::dvec4(vertices[l], 1.0));
+        if (!(c.z > 0)) {
+            sum = INFINITY;
+            break;
+        }
+        sum += glm::length(glm::dvec2(m_depth.fx * c.x / c.z + m_depth.cx, m_depth.fy * c.y / c.z + m_depth.cy) - q);
+        ++used;
+    }
+    out.landmark_px = used ? sum / double(used) : INFINITY;
+    if (!(out.landmark_px <= double(m_params.rgb_max_landmark_px))) {
+        m_pose = previous_pose;  // keep the last good parameters
+        m_coefficients = previous;
+        return finish_lost("the model's landmarks stay " + std::to_string(out.landmark_px) +
+                           " px from the detected ones on average (limit " +
+                           std::to_string(m_params.rgb_max_landmark_px) + ")");
+    }
+    m_tracking = true;
+    if (identity_free) ++m_identity_frames;
+    out.tracked = true;
+    out.energy = state.accepted_energy;
+    return finish(out, wall_start);
 }
 
 }  // namespace headon::facetrack

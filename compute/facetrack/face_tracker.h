@@ -12,8 +12,14 @@
 // a loss, start from the current identity's landmark vertices rigidly aligned to the lifted
 // landmarks (a loss: too few dense matches after the solve, or no landmarks to start from).
 //
-// Not yet here (issue 11): the photometric term with spherical-harmonics lighting and albedo, and
-// the RGB-only mode that needs it.
+// RGB-only mode (FaceTrackParams::rgb_only, for ordinary webcams): no depth is read; the 68 landmarks
+// are fitted in 2-D (track_rgb_passes.h: reprojection, the jaw only across its contour), the start
+// and restart are PnP of the current identity's landmark vertices (landmark_start.h), and a frame is
+// lost when no face was detected or the model's landmarks stay farther than rgb_max_landmark_px
+// from the detected ones after the solve.
+//
+// Not yet here (issue 11): the dense photometric term with spherical-harmonics lighting and albedo.
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -40,6 +46,7 @@ struct TrackedFace {
     std::vector<double> identity, expression;
     uint32_t dense_count = 0, dense_kept = 0;  // of the last evaluation
     size_t landmarks_lifted = 0;
+    double landmark_px = 0;  // RGB-only: mean reprojection error of landmarks 17–67 after the solve
     double energy = 0;
     double gpu_ms = 0, wall_ms = 0;
     std::vector<std::pair<std::string, double>> pass_ms;  // GPU time per kind of pass
@@ -49,7 +56,8 @@ struct TrackedFace {
 class FaceTracker {
 public:
     // `model_gpu` must outlive the tracker. `depth` is the depth camera; landmarks are given in its
-    // pixels (registered colour and depth). Errors: invalid intrinsics or parameters, no stages.
+    // pixels (registered colour and depth); in RGB-only mode it is the colour camera. Errors: invalid
+    // intrinsics or parameters, no stages.
     static Result<std::unique_ptr<FaceTracker>> create(gpu::Context& context, const face::FaceModel& model,
                                                        face::FaceModelGpu& model_gpu, const Intrinsics& depth,
                                                        const FaceTrackParams& params = {});
@@ -66,6 +74,11 @@ private:
     FaceTracker(gpu::Context& context, const face::FaceModel& model, face::FaceModelGpu& model_gpu,
                 const Intrinsics& depth, const FaceTrackParams& params);
     std::optional<glm::dmat4> rigid_start(const std::vector<glm::vec4>& lifted) const;
+    Result<TrackedFace> track_rgb(const std::optional<landmarks::LandmarkPoints>& points);
+    // Model-space positions of the 68 landmark vertices at the current coefficients.
+    std::vector<glm::dvec3> landmark_positions() const;
+    // Fills the parameters the tracker holds (this frame's when tracked, else the last good ones).
+    TrackedFace& finish(TrackedFace& out, std::chrono::steady_clock::time_point wall_start) const;
 
     gpu::Context& m_context;
     const face::FaceModel& m_model;

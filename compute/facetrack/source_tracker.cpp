@@ -7,13 +7,18 @@ namespace headon::facetrack {
 Result<std::unique_ptr<SourceTracker>> SourceTracker::create(gpu::Context& context, const face::FaceModel& model,
                                                              face::FaceModelGpu& model_gpu, const Intrinsics& camera,
                                                              const SourceTrackerParams& params) {
-    std::unique_ptr<SourceTracker> t(new SourceTracker(model, camera));
-    auto face = FaceTracker::create(context, model, model_gpu, camera, params.face);
+    const bool rgb_only = params.rgb_only || params.face.rgb_only;
+    std::unique_ptr<SourceTracker> t(new SourceTracker(model, camera, rgb_only));
+    FaceTrackParams face_params = params.face;
+    face_params.rgb_only = rgb_only;
+    auto face = FaceTracker::create(context, model, model_gpu, camera, face_params);
     if (!face) return face.error();
     t->m_face = std::move(*face);
-    auto torso = body::TorsoTracker::create(context, camera, params.torso);
-    if (!torso) return torso.error();
-    t->m_torso = std::move(*torso);
+    if (!rgb_only) {
+        auto torso = body::TorsoTracker::create(context, camera, params.torso);
+        if (!torso) return torso.error();
+        t->m_torso = std::move(*torso);
+    }
     auto gaze = gaze::GazeEstimator::create(context, camera.width, camera.height, params.gaze);
     if (!gaze) return gaze.error();
     t->m_gaze = std::move(*gaze);
@@ -22,11 +27,33 @@ Result<std::unique_ptr<SourceTracker>> SourceTracker::create(gpu::Context& conte
 
 Result<SourceFrame> SourceTracker::track(const Image<glm::u8vec3>& colour, const Image<uint16_t>& depth_mm,
                                          const std::optional<landmarks::LandmarkPoints>& points) {
+    // RGB-only: the colour is the only frame the camera's intrinsics describe (RGB-D: the face
+    // tracker checks the depth's size).
+    if (m_rgb_only && (colour.width != m_camera.width || colour.height != m_camera.height))
+        return make_error("source tracking: a colour frame of " + std::to_string(colour.width) + "x" +
+                          std::to_string(colour.height) + ", the camera is " + std::to_string(m_camera.width) + "x" +
+                          std::to_string(m_camera.height));
     SourceFrame out;
     auto face = m_face->track(depth_mm, points);
     if (!face) return face.error();
     out.face = std::move(*face);
 
+    if (m_rgb_only) {
+        out.torso_problem = "RGB-only: no depth, so no torso proxy and no torso ICP";
+    } else if (auto problem = track_torso(depth_mm, points, out); !problem) {
+        return problem.error();
+    }
+
+    if (points && out.face.tracked) {
+        auto g = m_gaze->estimate(colour, *points, out.face.model_to_camera, m_camera);
+        if (!g) return g.error();
+        out.gaze = *g;
+    }
+    return out;
+}
+
+Result<void> SourceTracker::track_torso(const Image<uint16_t>& depth_mm,
+                                        const std::optional<landmarks::LandmarkPoints>& points, SourceFrame& out) {
     // The neck line: this frame's landmarks, else the tracked face's own.
     std::optional<landmarks::LandmarkPoints> neck_points = points;
     if (!neck_points && out.face.tracked) neck_points = project_model_landmarks(m_model, out.face, m_camera);
@@ -45,13 +72,7 @@ Result<SourceFrame> SourceTracker::track(const Image<glm::u8vec3>& colour, const
         if (!step) return step.error();
         out.torso = *step;
     }
-
-    if (points && out.face.tracked) {
-        auto g = m_gaze->estimate(colour, *points, out.face.model_to_camera, m_camera);
-        if (!g) return g.error();
-        out.gaze = *g;
-    }
-    return out;
+    return {};
 }
 
 }  // namespace headon::facetrack

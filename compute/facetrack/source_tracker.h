@@ -14,6 +14,9 @@
 namespace headon::facetrack {
 
 struct SourceTrackerParams {
+    // RGB-only (an ordinary webcam): the face from the colour's landmarks alone (face.rgb_only is set
+    // with it), the gaze as before, no torso (its proxy and ICP need depth).
+    bool rgb_only = false;
     FaceTrackParams face;
     body::TorsoParams torso;
     gaze::GazeParams gaze;
@@ -35,19 +38,25 @@ public:
                                                          const SourceTrackerParams& params = {});
     void set_gaze_classes(gaze::GazeClasses classes) { m_gaze->set_classes(std::move(classes)); }
 
-    // One frame: colour and depth (the camera's size) and the frame's landmarks (nullopt: none found).
+    // One frame: colour and depth (the camera's size; in RGB-only mode the depth is not read and may be
+    // empty, 0×0) and the frame's landmarks (nullopt: none found).
     // Errors: frames of another size, GPU failures. A face that is not found is not an error (the
     // frame is marked lost), nor a torso proxy that cannot be built yet (retried on later frames).
     Result<SourceFrame> track(const Image<glm::u8vec3>& colour, const Image<uint16_t>& depth_mm,
                               const std::optional<landmarks::LandmarkPoints>& points);
 
 private:
-    SourceTracker(const face::FaceModel& model, const Intrinsics& camera) : m_model(model), m_camera(camera) {}
+    SourceTracker(const face::FaceModel& model, const Intrinsics& camera, bool rgb_only)
+        : m_model(model), m_camera(camera), m_rgb_only(rgb_only) {}
+    // The torso's step of a frame (RGB-D only): errors are GPU failures; the rest goes into out.torso_problem.
+    Result<void> track_torso(const Image<uint16_t>& depth_mm, const std::optional<landmarks::LandmarkPoints>& points,
+                             SourceFrame& out);
 
     const face::FaceModel& m_model;
     Intrinsics m_camera;
+    bool m_rgb_only = false;
     std::unique_ptr<FaceTracker> m_face;
-    std::unique_ptr<body::TorsoTracker> m_torso;
+    std::unique_ptr<body::TorsoTracker> m_torso;  // none in RGB-only mode
     std::unique_ptr<gaze::GazeEstimator> m_gaze;
 };
 

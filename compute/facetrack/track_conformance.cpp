@@ -13,6 +13,7 @@
 #include "compute/facefit/facefit_conformance.h"
 #include "compute/facetrack/track_passes.h"
 #include "compute/facetrack/track_reference.h"
+#include "compute/facetrack/track_rgb_passes.h"
 
 namespace headon::facetrack {
 
@@ -24,6 +25,94 @@ using graph::BufferHandle;
 // The GPU poses the vertex in float (|p| ≈ 0.8 m) and back-projects the pixel's depth in float:
 // ~1e-7 m per operation; 1 µm covers it.
 constexpr double k_correspondence_tol_m = 1e-6;
+
+// The 2-D landmark constraints: the ray's direction (unit, from float pixel arithmetic) and the
+// weight fx·fy/z² · Cauchy, relative. Float: ~10 roundings of 6e-8 each in the weight, a few in
+// the direction; 1e-5 leaves room and still catches a wrong formula (a dropped robust factor is
+// ~1e-2 at the errors used, a focal length swapped for its mean ~1e-3 here).
+constexpr double k_landmark_2d_tol = 1e-5;
+
+// facetrack.landmarks_2d: the model at the seed's coefficients, posed 2° and 5 mm from the pose the
+// detected landmarks come from (its projection plus ±3 px of seeded offsets), the jaw as contour
+// records, one landmark unused; GPU against the double reference on the GPU's own positions.
+Check check_landmarks_2d(gpu::Context& context, graph::TransientPool& pool, face::FaceModelGpu& gpu_model,
+                         const face::FaceModel& model, const std::vector<double>& truth, const glm::dmat4& true_pose,
+                         const Intrinsics& camera, uint32_t seed, const std::string& suffix) {
+    const std::string name = "facetrack.landmarks_2d" + suffix;
+    auto failed = [&](const std::string& reason) { return Check{name, INFINITY, INFINITY, 0, false, "", reason}; };
+    const std::vector<glm::dvec3> true_positions = face::reference::evaluate(model, truth);
+    landmarks::LandmarkPoints points{};
+    uint32_t state = seed * 2654435761u + 12345u;
+    auto offset = [&state]() {  // a seeded offset in [−3, 3] px
+        state = state * 1664525u + 1013904223u;
+        return 6.0 * double(state >> 8) / double(1u << 24) - 3.0;
+    };
+    for (size_t l = 0; l < points.size(); ++l) {
+        const glm::dvec3 p(true_pose * glm::dvec4(true_positions[model.landmarks.multi_pie_68[l]], 1.0));
+        points[l] = {camera.fx * p.x / p.z + camera.cx + offset(), camera.fy * p.y / p.z + camera.cy + offset()};
+    }
+    points[40] = {NAN, NAN};  // an undetected landmark: weight 0
+    FaceTrackParams params;
+    std::vector<shader::TrackLandmark2d> records = landmark_2d_records(points, params);
+    for (auto& r : records) r.weight *= 2.0f;
+    const std::vector<uint32_t> vertices = model.landmarks.multi_pie_68;
+    const shader::TrackLandmark2dPush push = landmark_2d_push(camera, uint32_t(records.size()), 0, params);
+    const glm::dmat4 start = glm::translate(true_pose, glm::dvec3(-0.004, 0.003, 0.003)) *
+                             glm::rotate(glm::dmat4(1.0), glm::radians(2.0), glm::dvec3(0, 1, 0));
+    std::vector<float> coefficients(truth.begin(), truth.end());
+    coefficients = face::pack_coefficients(
+        model, std::vector<float>(coefficients.begin(), coefficients.begin() + model.identity_count),
+        std::vector<float>(coefficients.begin() + model.identity_count, coefficients.end()));
+    std::vector<glm::vec4> positions;
+    std::vector<shader::FitConstraint> constraints;
+    {
+        graph::FrameGraph g(&context, &pool);
+        const face::FaceModelBuffers model_buffers = gpu_model.import(g);
+        shader::FaceFitState fit_state{};
+        fit_state.candidate_pose = fit_state.accepted_pose = glm::mat4(start);
+        const BufferHandle state_buffer = g.upload_new_buffer("facetrack.state", &fit_state, sizeof(fit_state));
+        const BufferHandle mesh = face::add_blendshapes(g, model_buffers, gpu_run::upload(g, "facetrack.coefficients", coefficients));
+        const BufferHandle c = add_track_landmarks_2d(g, state_buffer, mesh, gpu_run::upload(g, "facetrack.vertices", vertices),
+                                                      gpu_run::upload(g, "facetrack.landmarks_2d", records), push, "");
+        gpu_run::read_into(g, "readback.facetrack.positions", mesh, positions);
+        gpu_run::read_into(g, "readback.facetrack.constraints", c, constraints);
+        if (auto ok = g.compile(); !ok) return failed("graph: " + ok.error().reason);
+        if (auto ok = g.execute(); !ok) return failed("GPU run failed: " + ok.error().reason);
+    }
+    if (constraints.size() < records.size() || positions.size() != model.vertex_count()) return failed("readback size mismatch");
+    std::vector<glm::dvec3> gpu_positions;
+    for (const glm::vec4& p : positions) gpu_positions.emplace_back(p);
+    std::vector<reference::Landmark2d> reference_landmarks;
+    for (const auto& r : records)
+        reference_landmarks.push_back({glm::dvec2(r.pixel), double(r.weight), r.contour > 0, glm::dvec2(r.tangent)});
+    const auto cpu = reference::landmark_2d_constraints(glm::dmat4(glm::mat4(start)), gpu_positions, vertices, 0,
+                                                         reference_landmarks, camera, push.robust_scale_px, push.min_depth_m);
+    conformance::ErrorStats error;
+    size_t used = 0, contours = 0;
+    for (size_t i = 0; i < records.size(); ++i) {
+        const shader::FitConstraint& g = constraints[i];
+        const facefit::reference::Constraint& c = cpu[i];
+        const double scale = std::max(std::abs(c.point_weight), std::abs(c.plane_weight));
+        if (scale == 0) {  // unused: the GPU must write zero weights too
+            error.add(std::abs(double(g.target.w)) + std::abs(double(g.normal.w)) > 0 ? INFINITY : 0.0);
+            continue;
+        }
+        ++used;
+        contours += reference_landmarks[i].contour ? 1u : 0u;
+        const double e = std::max({glm::length(glm::dvec3(g.normal) - c.normal), glm::length(glm::dvec3(g.target)),
+                                   std::abs(double(g.target.w) - c.point_weight) / scale,
+                                   std::abs(double(g.normal.w) - c.plane_weight) / scale});
+        error.add(e);
+    }
+    Check check = error.check(name, k_landmark_2d_tol, "relative",
+                              std::to_string(used) + " of " + std::to_string(records.size()) + " landmarks used, " +
+                                  std::to_string(contours) + " contour");
+    if (used < 60 || contours < 15) {
+        check.passed = false;
+        check.detail += ": too few used landmarks for the check to mean anything";
+    }
+    return check;
+}
 
 }  // namespace
 
@@ -168,6 +257,7 @@ std::vector<Check> check_facetrack_kernels(gpu::Context& context, graph::Transie
     checks.push_back(window_error.check("face.blendshapes_window" + suffix, 1e-6, "m",
                                         std::to_string(true_positions.size()) + " vertices, window from target " +
                                             std::to_string(layout.first_target())));
+    checks.push_back(check_landmarks_2d(context, pool, *gpu_model, model, truth, true_pose, camera, seed, suffix));
     // The tracker's narrow Jacobian, normal equations and solve.
     const std::vector<Check> fit = facefit::check_facefit_kernels(context, pool, model, seed, facefit::tracker_fit_layout(model));
     checks.insert(checks.end(), fit.begin(), fit.end());

@@ -189,4 +189,55 @@ SourceTrackEvaluation evaluate_source_tracking(const face::FaceModel& model, con
     return e;
 }
 
+DetectorAgreement evaluate_against_detector(const face::FaceModel& model, const Intrinsics& camera,
+                                            const std::vector<std::optional<landmarks::LandmarkPoints>>& detected,
+                                            const std::vector<TrackedFace>& tracked, double still_px) {
+    DetectorAgreement a;
+    double sum = 0, sum_fixed = 0, jitter = 0, detector_jitter = 0;
+    size_t count = 0, count_fixed = 0;
+    std::optional<landmarks::LandmarkPoints> previous_model, previous_detected;
+    for (size_t f = 0; f < detected.size() && f < tracked.size(); ++f) {
+        if (!detected[f] || !tracked[f].tracked) {
+            previous_model.reset();
+            previous_detected.reset();
+            continue;
+        }
+        const landmarks::LandmarkPoints projected = project_model_landmarks(model, tracked[f], camera);
+        const landmarks::LandmarkPoints& d = *detected[f];
+        ++a.frames;
+        for (size_t l = 0; l < d.size(); ++l) {
+            const double e = glm::length(projected[l] - d[l]);
+            if (!std::isfinite(e)) continue;
+            sum += e;
+            ++count;
+            if (l >= 17) {
+                sum_fixed += e;
+                ++count_fixed;
+            }
+        }
+        if (previous_model && previous_detected) {
+            std::vector<double> moved;
+            for (size_t l = 17; l < d.size(); ++l) moved.push_back(glm::length(d[l] - (*previous_detected)[l]));
+            std::nth_element(moved.begin(), moved.begin() + long(moved.size() / 2), moved.end());
+            if (!moved.empty() && moved[moved.size() / 2] <= still_px) {
+                double m = 0, dm = 0;
+                for (size_t l = 0; l < d.size(); ++l) {
+                    m += glm::length(projected[l] - (*previous_model)[l]);
+                    dm += glm::length(d[l] - (*previous_detected)[l]);
+                }
+                jitter += m / double(d.size());
+                detector_jitter += dm / double(d.size());
+                ++a.still_frames;
+            }
+        }
+        previous_model = projected;
+        previous_detected = d;
+    }
+    a.landmark_px_mean = count ? sum / double(count) : 0;
+    a.landmark_px_mean_fixed = count_fixed ? sum_fixed / double(count_fixed) : 0;
+    a.jitter_px = a.still_frames ? jitter / double(a.still_frames) : 0;
+    a.detector_jitter_px = a.still_frames ? detector_jitter / double(a.still_frames) : 0;
+    return a;
+}
+
 }  // namespace headon::facetrack

@@ -72,6 +72,23 @@ struct SourceTrackEvaluation {
 SourceTrackEvaluation evaluate_source_tracking(const face::FaceModel& model, const Intrinsics& camera,
                                                const std::vector<FaceTruth>& truth, const std::vector<SourceFrame>& frames);
 
+// Without ground truth (real video): the tracked model's 68 projected landmarks against the
+// detector's, and the frame-to-frame jitter on still stretches. A frame is still when it and the
+// previous one are tracked with landmarks and the detector's landmarks 17–67 moved by a median of
+// at most `still_px` between them (the median: dlib's own per-point jitter is ~0.5 px); jitter is
+// the mean over those frames of the mean displacement of the 68 projected model landmarks, beside
+// the detector's own on the same frames.
+struct DetectorAgreement {
+    size_t frames = 0;                // tracked frames with landmarks
+    double landmark_px_mean = 0;      // mean over them and the 68 landmarks
+    double landmark_px_mean_fixed = 0;  // the same over 17–67 (the jaw follows the silhouette)
+    size_t still_frames = 0;
+    double jitter_px = 0, detector_jitter_px = 0;
+};
+DetectorAgreement evaluate_against_detector(const face::FaceModel& model, const Intrinsics& camera,
+                                            const std::vector<std::optional<landmarks::LandmarkPoints>>& detected,
+                                            const std::vector<TrackedFace>& tracked, double still_px = 1.0);
+
 // The tracked model's 68 landmark vertices, posed, projected into `camera` (pixel centres at +0.5).
 landmarks::LandmarkPoints project_model_landmarks(const face::FaceModel& model, const TrackedFace& face,
                                                   const Intrinsics& camera);

@@ -22,6 +22,9 @@ struct TrackStage {
     float landmark_weight = 0.0f;     // per lifted landmark, per mm²
     float robust_scale_m = 0.003f;    // Cauchy scale of the dense matches
     float prior_scale = 1.0f;         // the regulariser's weights × this during the stage
+    // RGB-only stages (FaceTrackParams::rgb_only): the 2-D landmark term's weight per landmark, per
+    // px² of reprojection error (glsl/facetrack/landmarks_2d.comp). The depth fields above are unused.
+    float landmark_px_weight = 0.0f;
 };
 
 struct FaceTrackParams {
@@ -68,6 +71,26 @@ struct FaceTrackParams {
     // The bilateral filter's smoothing keeps more matches under the normal-angle rule (1401 against
     // 1159 of 2406 on actor 1): the sensor's quantised depth makes central-difference normals noisy.
     depth::DepthParams depth{.levels = 2};
+
+    // RGB-only mode (ordinary webcams, no depth): the depth terms are off; the 68 landmarks are fitted
+    // in 2-D (reprojection, the jaw contour only across itself), the start is the current identity's
+    // landmark vertices aligned to them by PnP. The head's distance then rests on the face's size in
+    // the image and the identity's prior: depth is ambiguous, and the figures say by how much.
+    bool rgb_only = false;
+    // Energies against the expression prior (expression_weight 100 per unit²): 68 landmarks at
+    // weight 2 cost 136 per px² of RMS reprojection error.
+    std::vector<TrackStage> rgb_stages = {
+        {.iterations = 6, .landmark_px_weight = 2.0f},
+    };
+    std::vector<TrackStage> rgb_start_stages = {
+        {.iterations = 8, .prior_scale = 10.0f, .landmark_px_weight = 2.0f},
+        {.iterations = 8, .landmark_px_weight = 2.0f},
+    };
+    float jaw_weight_fraction = 0.3f;   // the 17 jaw contour landmarks' weight × this (a looser definition)
+    float landmark_robust_px = 6.0f;    // Cauchy scale of the reprojection error
+    // Lost in RGB-only mode: the tracked model's landmarks (17–67) lie farther than this on average
+    // from the detected ones after the solve, or the detector found no face.
+    float rgb_max_landmark_px = 12.0f;
 };
 
 }  // namespace headon::facetrack

@@ -38,4 +38,39 @@ std::vector<facefit::reference::Constraint> projective_correspondences(
     return out;
 }
 
+std::vector<facefit::reference::Constraint> landmark_2d_constraints(
+    const glm::dmat4& pose, std::span<const glm::dvec3> positions, std::span<const uint32_t> constraint_vertices,
+    uint32_t first_vertex, std::span<const Landmark2d> landmarks, const Intrinsics& camera, double robust_scale_px,
+    double min_depth_m) {
+    std::vector<facefit::reference::Constraint> out;
+    for (size_t i = 0; i < landmarks.size(); ++i) {
+        const Landmark2d& l = landmarks[i];
+        const glm::dvec3 p(pose * glm::dvec4(positions[constraint_vertices[first_vertex + i]], 1.0));
+        facefit::reference::Constraint c{glm::dvec3(0.0), 0.0, glm::dvec3(0.0), 0.0};
+        if (l.weight > 0 && p.z >= min_depth_m) {
+            const glm::dvec3 d = glm::normalize(glm::dvec3((l.pixel.x - camera.cx) / camera.fx, (l.pixel.y - camera.cy) / camera.fy, 1.0));
+            const glm::dvec2 error(camera.fx * p.x / p.z + camera.cx - l.pixel.x, camera.fy * p.y / p.z + camera.cy - l.pixel.y);
+            double e2 = glm::dot(error, error);
+            glm::dvec3 n = d;
+            if (l.contour) {
+                const double e = glm::dot(error, glm::dvec2(-l.tangent.y, l.tangent.x));
+                e2 = e * e;
+                n = glm::normalize(glm::cross(d, glm::dvec3(l.tangent.x / camera.fx, l.tangent.y / camera.fy, 0.0)));
+            }
+            const double s = robust_scale_px;
+            const double robust = s > 0 ? 1.0 / (1.0 + e2 / (s * s)) : 1.0;
+            const double w = l.weight * robust * camera.fx * camera.fy / (p.z * p.z);
+            c.normal = n;
+            if (l.contour) {
+                c.plane_weight = w;
+            } else {
+                c.point_weight = w;
+                c.plane_weight = -w;
+            }
+        }
+        out.push_back(c);
+    }
+    return out;
+}
+
 }  // namespace headon::facetrack::reference

@@ -27,4 +27,19 @@ std::vector<facefit::reference::Constraint> projective_correspondences(
     std::span<const facefit::reference::Constraint> landmarks, std::span<const glm::dvec4> surface,
     const Intrinsics& camera, const ProjectiveRule& rule);
 
+// RGB-only mode's kernel (glsl/facetrack/landmarks_2d.comp): one landmark record per constraint,
+// its model vertex constraint_vertices[first_vertex + i]. Point landmarks: target 0, weights
+// (W, −W) along the ray through the pixel; contour landmarks: plane weight W on the plane through
+// the camera centre holding the ray and the tangent. W = weight · robust · fx·fy / z².
+struct Landmark2d {
+    glm::dvec2 pixel{0.0};
+    double weight = 0;
+    bool contour = false;
+    glm::dvec2 tangent{0.0};
+};
+std::vector<facefit::reference::Constraint> landmark_2d_constraints(
+    const glm::dmat4& pose, std::span<const glm::dvec3> positions, std::span<const uint32_t> constraint_vertices,
+    uint32_t first_vertex, std::span<const Landmark2d> landmarks, const Intrinsics& camera, double robust_scale_px,
+    double min_depth_m);
+
 }  // namespace headon::facetrack::reference

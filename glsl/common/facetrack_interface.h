@@ -22,6 +22,28 @@ struct TrackCorrespondencePush {
 };
 HEADON_CHECK_SIZE(TrackCorrespondencePush, 64);
 
+// RGB-only mode: one of the 68 detected landmarks (facetrack/landmarks_2d.comp). A point landmark
+// pulls its model vertex onto the camera ray through `pixel`; a contour landmark (the jaw, which
+// follows the visible silhouette, not a fixed vertex) only across the contour: onto the plane
+// through the camera centre that holds the ray and the contour's image tangent.
+struct TrackLandmark2d {
+    vec2 pixel;       // detected position (pixel centres at +0.5)
+    float weight;     // per px² of reprojection error; 0: unused
+    float contour;    // 1: a contour landmark (tangent below), 0: a point
+    vec2 tangent;     // the contour's image direction at the landmark (unit), contour landmarks only
+    float pad0, pad1;
+};
+HEADON_CHECK_SIZE(TrackLandmark2d, 32);
+
+struct TrackLandmark2dPush {
+    vec4 intrinsics;        // fx, fy, cx, cy of the colour camera
+    uint landmark_count;
+    uint first_vertex;      // the landmarks' vertices start here in the constraint-vertex list
+    float robust_scale_px;  // Cauchy weight 1 / (1 + (e / scale)²) of a reprojection error e; 0: off
+    float min_depth_m;      // a vertex nearer (or behind the camera) gets no constraint
+};
+HEADON_CHECK_SIZE(TrackLandmark2dPush, 32);
+
 HEADON_SHADER_NAMESPACE_END
 
 #endif

@@ -1,0 +1,112 @@
+// The RGB-only face tracker's pieces without a GPU: the 2-D landmark term's CPU reference in closed
+// form (its energy is the reprojection error in px², the jaw only across its contour), the records
+// built from detected landmarks, and the PnP start.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "compute/facetrack/landmark_start.h"
+#include "compute/facetrack/track_reference.h"
+#include "compute/facetrack/track_rgb_passes.h"
+
+using namespace headon;
+
+namespace {
+
+// Square pixels: the term converts metres to pixels with √(fx·fy), exact only when fx = fy (webcams).
+const Intrinsics k_camera{.fx = 500, .fy = 500, .cx = 320, .cy = 240, .width = 640, .height = 480};
+const Intrinsics k_pnp_camera{.fx = 500, .fy = 520, .cx = 318, .cy = 243, .width = 640, .height = 480};
+
+// The energy the face fit's rows give a constraint at p (compute/facefit: pw |p − t|² + nw (n·(p − t))²).
+double energy(const facefit::reference::Constraint& c, glm::dvec3 p) {
+    const glm::dvec3 e = p - c.target;
+    return c.point_weight * glm::dot(e, e) + c.plane_weight * glm::dot(c.normal, e) * glm::dot(c.normal, e);
+}
+
+double landmark_energy(glm::dvec3 p, const facetrack::reference::Landmark2d& l, double robust_px = 0) {
+    const std::vector<glm::dvec3> positions{p};
+    const std::vector<uint32_t> vertices{0};
+    const std::vector<facetrack::reference::Landmark2d> landmarks{l};
+    const auto c = facetrack::reference::landmark_2d_constraints(glm::dmat4(1.0), positions, vertices, 0, landmarks,
+                                                                 k_camera, robust_px, 0.05);
+    return energy(c[0], p);
+}
+
+}  // namespace
+
+TEST(FaceTrackRgbReference, PointLandmarkEnergyIsTheReprojectionErrorInPixels) {
+    // A vertex 0.9 m away, 3 px right and 4 px below its landmark: 25 px² (first order in the angle).
+    const glm::dvec3 p(0.05, -0.02, 0.9);
+    const glm::dvec2 projected(k_camera.fx * p.x / p.z + k_camera.cx, k_camera.fy * p.y / p.z + k_camera.cy);
+    facetrack::reference::Landmark2d l{.pixel = projected - glm::dvec2(3, 4), .weight = 2.0};
+    EXPECT_NEAR(landmark_energy(p, l), 2.0 * 25.0, 2.0 * 25.0 * 0.01);
+    // On the ray: no energy, whatever the depth (RGB-only cannot see it).
+    l.pixel = projected;
+    EXPECT_NEAR(landmark_energy(p, l), 0.0, 1e-9);
+    EXPECT_NEAR(landmark_energy(p * 1.3, l), 0.0, 1e-9);
+    // Cauchy at 5 px of a 5 px error halves the weight.
+    l.pixel = projected - glm::dvec2(3, 4);
+    EXPECT_NEAR(landmark_energy(p, l, 5.0), 25.0, 25.0 * 0.01);
+    // Unused, or behind the near limit: nothing.
+    l.weight = 0;
+    EXPECT_EQ(landmark_energy(p, l), 0.0);
+    l.weight = 1;
+    EXPECT_EQ(landmark_energy(glm::dvec3(0, 0, 0.01), l), 0.0);
+}
+
+TEST(FaceTrackRgbReference, ContourLandmarkPullsOnlyAcrossItsContour) {
+    const glm::dvec3 p(-0.06, 0.04, 0.8);
+    const glm::dvec2 projected(k_camera.fx * p.x / p.z + k_camera.cx, k_camera.fy * p.y / p.z + k_camera.cy);
+    facetrack::reference::Landmark2d l{.weight = 1.0, .contour = true, .tangent = {0.0, 1.0}};
+    l.pixel = projected + glm::dvec2(0, 6);  // along a vertical contour: free
+    EXPECT_NEAR(landmark_energy(p, l), 0.0, 1e-6);
+    l.pixel = projected + glm::dvec2(2, 0);  // across it: 4 px²
+    EXPECT_NEAR(landmark_energy(p, l), 4.0, 4.0 * 0.01);
+    l.pixel = projected + glm::dvec2(2, 6);
+    EXPECT_NEAR(landmark_energy(p, l), 4.0, 4.0 * 0.02);
+}
+
+TEST(FaceTrackRgbRecords, JawIsAContourWithUnitTangentsAndMissingPointsAreUnused) {
+    landmarks::LandmarkPoints points{};
+    for (size_t l = 0; l < points.size(); ++l) points[l] = {100.0 + 3.0 * double(l), 200.0 + (l < 17 ? 2.0 * double(l) : 0.0)};
+    points[30] = {NAN, NAN};
+    facetrack::FaceTrackParams params;
+    const auto records = facetrack::landmark_2d_records(points, params);
+    ASSERT_EQ(records.size(), 68u);
+    for (size_t l = 0; l < 17; ++l) {
+        EXPECT_EQ(records[l].contour, 1.0f) << l;
+        EXPECT_NEAR(glm::length(records[l].tangent), 1.0, 1e-6) << l;
+        EXPECT_NEAR(records[l].tangent.x, 3.0 / std::sqrt(13.0), 1e-6) << l;
+        EXPECT_FLOAT_EQ(records[l].weight, params.jaw_weight_fraction) << l;
+    }
+    EXPECT_EQ(records[17].contour, 0.0f);
+    EXPECT_EQ(records[17].weight, 1.0f);
+    EXPECT_EQ(records[30].weight, 0.0f);
+}
+
+TEST(FaceTrackRgbStart, PnpRecoversAKnownPoseFromExactLandmarks) {
+    // A face-sized, non-planar cloud (±7 cm wide, 4 cm deep), seen 0.7 m away, turned 20°.
+    std::vector<glm::dvec3> vertices;
+    for (int i = 0; i < 68; ++i) {
+        const double a = 0.37 * i, b = 0.91 * i;
+        vertices.emplace_back(0.07 * std::sin(a), 0.08 * std::cos(b), 0.04 * std::cos(a + b));
+    }
+    const glm::dmat4 pose = glm::translate(glm::dmat4(1.0), glm::dvec3(0.03, -0.01, 0.7)) *
+                            glm::rotate(glm::dmat4(1.0), glm::radians(20.0), glm::normalize(glm::dvec3(0.3, 1, 0.1)));
+    landmarks::LandmarkPoints points{};
+    for (size_t l = 0; l < points.size(); ++l) {
+        const glm::dvec3 p(pose * glm::dvec4(vertices[l], 1.0));
+        points[l] = {k_pnp_camera.fx * p.x / p.z + k_pnp_camera.cx, k_pnp_camera.fy * p.y / p.z + k_pnp_camera.cy};
+    }
+    const auto start = facetrack::landmark_pnp_start(vertices, points, k_pnp_camera);
+    ASSERT_TRUE(start);
+    EXPECT_EQ(start->used, 51u);  // the jaw (0–16) is left out
+    EXPECT_LT(start->rms_px, 1e-6);
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 3; ++r) EXPECT_NEAR(start->model_to_camera[c][r], pose[c][r], 1e-6) << c << "," << r;
+    // Too few finite landmarks: no start.
+    for (size_t l = 17; l < 63; ++l) points[l] = {NAN, NAN};
+    EXPECT_FALSE(facetrack::landmark_pnp_start(vertices, points, k_pnp_camera));
+}
