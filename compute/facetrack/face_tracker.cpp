@@ -243,7 +243,7 @@ Result<TrackedFace> FaceTracker::track_rgb(const std::optional<landmarks::Landma
         m_pose = start->model_to_camera;
     }
     out.restarted = restart;
-    const bool identity_free = m_identity_frames < m_params.identity_frames;
+    const bool identity_free = m_identity_frames < m_params.rgb_identity_frames;
 
     graph::FrameGraph graph(&m_context, &m_pool);
     const face::FaceModelBuffers model_buffers = m_model_gpu.import(graph);

@@ -86,6 +86,13 @@ struct FaceTrackParams {
         {.iterations = 8, .prior_scale = 10.0f, .landmark_px_weight = 2.0f},
         {.iterations = 8, .landmark_px_weight = 2.0f},
     };
+    // The identity is held at the mean in RGB-only mode: 2-D landmarks cannot tell a larger face from a
+    // nearer one, and left free (10 frames, as with depth) the identity soaked up dlib's annotation
+    // offsets and moved the head away with them (30 frames, actors 1 / 2: translation 151 / 91 mm
+    // free, 37 / 22 mm held; rotation 3.2 / 3.1° against 1.7 / 1.7°; expression MAE 0.050 / 0.052
+    // against 0.075 / 0.070 — the expressions absorb part of the identity instead). A stronger
+    // identity prior sat between (actor 1, weight 50: 1.9°, 45 mm, 0.063).
+    int rgb_identity_frames = 0;
     float jaw_weight_fraction = 0.3f;   // the 17 jaw contour landmarks' weight × this (a looser definition)
     float landmark_robust_px = 6.0f;    // Cauchy scale of the reprojection error
     // Lost in RGB-only mode: the tracked model's landmarks (17–67) lie farther than this on average
