@@ -3,6 +3,7 @@
 // expression, torso, gaze and blinks per frame of an RGB-D sequence; of an RGB-only one (or with
 // --rgb-only) the face from the landmarks alone, gaze and blinks, no torso.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -121,11 +122,20 @@ int run_track(Args& args) {
     const bool has_depth = sequence->info.depth && sequence->info.depth->calibration;
     const bool rgb_only = rgb_only_asked || !has_depth;
     Intrinsics camera;
+    bool assumed_intrinsics = false;
     if (rgb_only) {
-        if (!sequence->info.color->calibration)
-            return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
-                        " has no colour intrinsics (RGB-only tracking needs them)");
-        camera = sequence->info.color->calibration->pinhole;
+        if (sequence->info.color->calibration) {
+            camera = sequence->info.color->calibration->pinhole;
+        } else {
+            // A video file says nothing about its lens: a webcam's ~60° horizontal field of view is
+            // assumed (the pose's distance scales with the focal length; the landmark figures do not).
+            const double w = double(sequence->info.color->width), h = double(sequence->info.color->height);
+            const double f = 0.5 * w / std::tan(30.0 * M_PI / 180.0);
+            camera = {.fx = f, .fy = f, .cx = 0.5 * w, .cy = 0.5 * h, .width = int(w), .height = int(h)};
+            assumed_intrinsics = true;
+            std::printf("sequence %s has no colour intrinsics: assuming a 60 deg horizontal field of view (fx = fy = %.1f)\n",
+                        headon::quoted(fs::path(*sequence_dir)).c_str(), f);
+        }
         // The studio's ground truth is in the depth camera: only comparable when that is the colour's.
         if (groundtruth && has_depth && !(sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0)))
             return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
@@ -271,7 +281,8 @@ int run_track(Args& args) {
                              {"ms_per_frame", frames ? wall_sum / double(frames) : 0.0},
                              {"face_gpu_ms_per_frame", frames ? face_gpu_sum / double(frames) : 0.0},
                              {"landmarks", landmark_source},
-                             {"rgb_only", rgb_only}};
+                             {"rgb_only", rgb_only},
+                             {"assumed_intrinsics", assumed_intrinsics}};
     size_t face_lost = 0;
     for (const auto& f : tracked) face_lost += f.face.tracked ? 0 : 1;
     report["face_lost_frames"] = face_lost;
