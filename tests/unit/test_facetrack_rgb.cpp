@@ -8,8 +8,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "compute/facetrack/landmark_start.h"
+#include "compute/facetrack/track_eval.h"
 #include "compute/facetrack/track_reference.h"
 #include "compute/facetrack/track_rgb_passes.h"
+#include "face_model_fixture.h"
 
 using namespace headon;
 
@@ -109,4 +111,35 @@ TEST(FaceTrackRgbStart, PnpRecoversAKnownPoseFromExactLandmarks) {
     // Too few finite landmarks: no start.
     for (size_t l = 17; l < 63; ++l) points[l] = {NAN, NAN};
     EXPECT_FALSE(facetrack::landmark_pnp_start(vertices, points, k_pnp_camera));
+}
+
+TEST(FaceTrackRgbAgreement, MeasuresDistanceToTheDetectorAndJitterOnStillFramesOnly) {
+    HEADON_REQUIRE_FACE_MODEL(f);
+    const face::FaceModel& model = f->model;
+    // Five tracked frames of a still model; the detector's points 2 px to the right of its landmarks,
+    // moving 0.5 px (still) then 4 px (not still) between frames; frame 4 has no detection.
+    std::vector<facetrack::TrackedFace> tracked(5);
+    for (auto& t : tracked) {
+        t.tracked = true;
+        t.model_to_camera = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.0, 0.8));
+        t.identity.assign(model.identity_count, 0.0);
+        t.expression.assign(model.expression_count, 0.0);
+    }
+    tracked[2].model_to_camera = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0016, 0.0, 0.8));  // 1 px at 0.8 m
+    const landmarks::LandmarkPoints at_rest = facetrack::project_model_landmarks(model, tracked[0], k_camera);
+    std::vector<std::optional<landmarks::LandmarkPoints>> detected(5);
+    const double shifts[4] = {2.0, 2.5, 3.0, 7.0};
+    for (size_t i = 0; i < 4; ++i) {
+        landmarks::LandmarkPoints p = at_rest;
+        for (auto& q : p) q.x += shifts[i];
+        detected[i] = p;
+    }
+    const facetrack::DetectorAgreement a = facetrack::evaluate_against_detector(model, k_camera, detected, tracked, 1.0);
+    EXPECT_EQ(a.frames, 4u);
+    // Frames 0–3: 2, 2.5, 2 (the model moved 1 px toward the points), 7 px.
+    EXPECT_NEAR(a.landmark_px_mean, (2.0 + 2.5 + 2.0 + 7.0) / 4.0, 0.1);  // ~1 px: the landmarks lie at slightly different depths
+    // Still: frames 1 and 2 (dlib moved 0.5 px); frame 3 moved 4 px. The model moved 0 then 1 px.
+    EXPECT_EQ(a.still_frames, 2u);
+    EXPECT_NEAR(a.detector_jitter_px, 0.5, 1e-9);
+    EXPECT_NEAR(a.jitter_px, 0.5, 0.1);
 }
