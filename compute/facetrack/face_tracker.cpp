@@ -88,7 +88,13 @@ Result<std::unique_ptr<FaceTracker>> FaceTracker::create(gpu::Context& context, 
     // The constraints' vertices never change: uploaded with the first frame only. RGB-only: the 68
     // landmark vertices (the jaw's too: a contour term); RGB-D: the dense ones, then landmarks 17–67.
     std::vector<uint32_t> vertices = model.landmarks.multi_pie_68;
-    if (!params.rgb_only) {
+    if (params.rgb_only) {
+        std::vector<uint32_t> photometric;
+        const std::vector<uint32_t> dense = track_dense_vertices(model, params);
+        for (size_t i = 0; i < dense.size(); i += size_t(std::max(1, params.photometric_stride))) photometric.push_back(dense[i]);
+        for (uint32_t v : photometric) vertices.insert(vertices.end(), 3, v);
+        t->m_photometric = std::make_unique<PhotometricModel>(photometric, params.albedo_frames, params.photometric_facing_cos);
+    } else {
         t->m_dense = track_dense_vertices(model, params);
         vertices = t->m_dense;
         vertices.insert(vertices.end(), t->m_landmark_vertices.begin(), t->m_landmark_vertices.end());
@@ -138,7 +144,7 @@ TrackedFace& FaceTracker::finish(TrackedFace& out, std::chrono::steady_clock::ti
 
 Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
                                        const std::optional<landmarks::LandmarkPoints>& points) {
-    if (m_params.rgb_only) return track_rgb(points);
+    if (m_params.rgb_only) return track_rgb(nullptr, points);
     const auto wall_start = std::chrono::steady_clock::now();
     TrackedFace out;
     out.dense_count = uint32_t(m_dense.size());
@@ -224,7 +230,17 @@ Result<TrackedFace> FaceTracker::track(const Image<uint16_t>& depth_mm,
     return finish(out, wall_start);
 }
 
-Result<TrackedFace> FaceTracker::track_rgb(const std::optional<landmarks::LandmarkPoints>& points) {
+Result<TrackedFace> FaceTracker::track(const Image<glm::u8vec3>& colour, const Image<uint16_t>& depth_mm,
+                                       const std::optional<landmarks::LandmarkPoints>& points) {
+    if (!m_params.rgb_only) return track(depth_mm, points);
+    if (colour.width != m_depth.width || colour.height != m_depth.height)
+        return make_error("face tracking: a colour frame of " + std::to_string(colour.width) + "x" + std::to_string(colour.height) +
+                          ", the camera is " + std::to_string(m_depth.width) + "x" + std::to_string(m_depth.height));
+    return track_rgb(&colour, points);
+}
+
+Result<TrackedFace> FaceTracker::track_rgb(const Image<glm::u8vec3>* colour,
+                                           const std::optional<landmarks::LandmarkPoints>& points) {
     const auto wall_start = std::chrono::steady_clock::now();
     TrackedFace out;
     auto finish_lost = [&](std::string reason) {
@@ -251,6 +267,19 @@ Result<TrackedFace> FaceTracker::track_rgb(const std::optional<landmarks::Landma
     problem.constraint_vertices = m_constraint_vertices->import(graph);
     problem.landmarks = landmark_2d_records(*points, m_params);
     problem.start_coefficients = m_coefficients;
+    // The photometric term: the albedo of the first frames, this frame's lighting at its start.
+    const bool photometric_wanted =
+        colour && std::any_of(m_params.rgb_stages.begin(), m_params.rgb_stages.end(),
+                              [](const TrackStage& s) { return s.photometric_weight > 0; });
+    std::optional<PhotometricFrame> frame;
+    if (photometric_wanted) frame = photometric_frame(*colour);
+    if (frame && !restart && m_photometric->has_albedo()) {
+        const PhotometricModel::View view = m_photometric->view(m_model, m_coefficients, m_pose, *frame, m_depth);
+        problem.appearance = m_photometric->appearance(view, m_photometric->fit_lighting(view));
+        problem.photometric_count = uint32_t(problem.appearance.size());
+        problem.frame_records = &frame->records;
+        for (const glm::vec4& a : problem.appearance) out.photometric_count += a.w > 0 ? 1u : 0u;
+    }
     shader::FaceFitState initial{};
     initial.candidate_pose = glm::mat4(m_pose);
     initial.accepted_pose = initial.candidate_pose;
@@ -265,7 +294,7 @@ Result<TrackedFace> FaceTracker::track_rgb(const std::optional<landmarks::Landma
     if (auto ok = graph.compile(); !ok) return ok.error();
     if (auto ok = graph.execute(); !ok) return ok.error();
     out.gpu_ms = graph.profile().total_ms();
-    for (const char* prefix : {"face.", "facetrack.landmarks_2d", "facefit.jacobian", "facefit.normal_equations",
+    for (const char* prefix : {"face.", "facetrack.landmarks_2d", "facetrack.photometric", "facefit.jacobian", "facefit.normal_equations",
                                "facefit.gram_sum", "facefit.solve"})
         out.pass_ms.emplace_back(prefix, graph.profile().stage_ms(prefix));
 
@@ -304,6 +333,11 @@ Result<TrackedFace> FaceTracker::track_rgb(const std::optional<landmarks::Landma
     }
     m_tracking = true;
     if (identity_free) ++m_identity_frames;
+    // The albedo from the first tracked frames, at their solved geometry.
+    if (frame && !m_photometric->albedo_fixed()) {
+        const PhotometricModel::View view = m_photometric->view(m_model, m_coefficients, m_pose, *frame, m_depth);
+        m_photometric->add_albedo_frame(view, m_photometric->fit_lighting(view));
+    }
     out.tracked = true;
     out.energy = state.accepted_energy;
     return finish(out, wall_start);

@@ -18,7 +18,8 @@
 // lost when no face was detected or the model's landmarks stay farther than rgb_max_landmark_px
 // from the detected ones after the solve.
 //
-// Not yet here (issue 11): the dense photometric term with spherical-harmonics lighting and albedo.
+// With the colour (the three-argument track), RGB-only mode adds the dense photometric term once the
+// albedo exists (photometric_model.h: albedo from the first frames, SH lighting per frame).
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -30,6 +31,7 @@
 
 #include "compute/common/persistent_buffer.h"
 #include "compute/face/blendshape_passes.h"
+#include "compute/facetrack/photometric_model.h"
 #include "compute/facetrack/track_params.h"
 #include "compute/landmarks/face_landmarks.h"
 #include "engine/gpu/context.h"
@@ -47,6 +49,7 @@ struct TrackedFace {
     uint32_t dense_count = 0, dense_kept = 0;  // of the last evaluation
     size_t landmarks_lifted = 0;
     double landmark_px = 0;  // RGB-only: mean reprojection error of landmarks 17–67 after the solve
+    uint32_t photometric_count = 0;  // RGB-only: photometric vertices with an appearance this frame (0: term off)
     double energy = 0;
     double gpu_ms = 0, wall_ms = 0;
     std::vector<std::pair<std::string, double>> pass_ms;  // GPU time per kind of pass
@@ -65,6 +68,9 @@ public:
     // One frame: its depth (the camera's size, millimetres) and its landmarks when a detector found
     // the face (nullopt: none). Errors: a frame of another size, a GPU failure.
     Result<TrackedFace> track(const Image<uint16_t>& depth_mm, const std::optional<landmarks::LandmarkPoints>& points);
+    // The same with the frame's colour (the camera's size), which RGB-only mode's photometric term reads.
+    Result<TrackedFace> track(const Image<glm::u8vec3>& colour, const Image<uint16_t>& depth_mm,
+                              const std::optional<landmarks::LandmarkPoints>& points);
 
     // Forget the track (the next frame starts from its landmarks); the identity is kept.
     void reset() { m_tracking = false; }
@@ -74,7 +80,7 @@ private:
     FaceTracker(gpu::Context& context, const face::FaceModel& model, face::FaceModelGpu& model_gpu,
                 const Intrinsics& depth, const FaceTrackParams& params);
     std::optional<glm::dmat4> rigid_start(const std::vector<glm::vec4>& lifted) const;
-    Result<TrackedFace> track_rgb(const std::optional<landmarks::LandmarkPoints>& points);
+    Result<TrackedFace> track_rgb(const Image<glm::u8vec3>* colour, const std::optional<landmarks::LandmarkPoints>& points);
     // Model-space positions of the 68 landmark vertices at the current coefficients.
     std::vector<glm::dvec3> landmark_positions() const;
     // Fills the parameters the tracker holds (this frame's when tracked, else the last good ones).
@@ -87,7 +93,8 @@ private:
     FaceTrackParams m_params;
     graph::TransientPool m_pool;
     std::vector<uint32_t> m_dense, m_landmark_vertices;  // landmark vertices: iBUG 17–67 (the jaw contour is not a fixed point)
-    std::optional<passes::PersistentBuffer> m_constraint_vertices;  // m_dense, then m_landmark_vertices
+    std::optional<passes::PersistentBuffer> m_constraint_vertices;  // m_dense, then m_landmark_vertices (RGB-only: the 68, then each photometric vertex 3 times)
+    std::unique_ptr<PhotometricModel> m_photometric;                // RGB-only
     bool m_tracking = false;
     int m_identity_frames = 0;
     glm::dmat4 m_pose{1.0};

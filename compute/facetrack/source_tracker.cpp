@@ -34,7 +34,7 @@ Result<SourceFrame> SourceTracker::track(const Image<glm::u8vec3>& colour, const
                           std::to_string(colour.height) + ", the camera is " + std::to_string(m_camera.width) + "x" +
                           std::to_string(m_camera.height));
     SourceFrame out;
-    auto face = m_face->track(depth_mm, points);
+    auto face = m_rgb_only ? m_face->track(colour, depth_mm, points) : m_face->track(depth_mm, points);
     if (!face) return face.error();
     out.face = std::move(*face);
 

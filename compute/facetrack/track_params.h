@@ -25,6 +25,9 @@ struct TrackStage {
     // RGB-only stages (FaceTrackParams::rgb_only): the 2-D landmark term's weight per landmark, per
     // px² of reprojection error (glsl/facetrack/landmarks_2d.comp). The depth fields above are unused.
     float landmark_px_weight = 0.0f;
+    // RGB-only stages: the dense photometric term's weight, energy per (1 % intensity)² of RMS
+    // residual over its constraints (photometric_model.h; 0: off).
+    float photometric_weight = 0.0f;
 };
 
 struct FaceTrackParams {
@@ -79,8 +82,12 @@ struct FaceTrackParams {
     bool rgb_only = false;
     // Energies against the expression prior (expression_weight 100 per unit²): 68 landmarks at
     // weight 2 cost 136 per px² of RMS reprojection error.
+    // The photometric term (once the albedo exists) in the per-frame stage: weight 30 against 0 / 10 /
+    // 100 / 300 (actor 1, 30 frames: head rotation 1.69 / 1.08 / 0.90 / 1.46° against 0.75°,
+    // translation 37.4 / 33.0 / 32.1 / 31.5 against 31.4 mm, landmarks 1.74 / 1.61 / 1.52 / 1.60
+    // against 1.51 px; expression MAE 0.075 / 0.074 / 0.069 / 0.072 against 0.073).
     std::vector<TrackStage> rgb_stages = {
-        {.iterations = 6, .landmark_px_weight = 2.0f},
+        {.iterations = 6, .landmark_px_weight = 2.0f, .photometric_weight = 30.0f},
     };
     std::vector<TrackStage> rgb_start_stages = {
         {.iterations = 8, .prior_scale = 10.0f, .landmark_px_weight = 2.0f},
@@ -93,6 +100,14 @@ struct FaceTrackParams {
     // against 0.075 / 0.070 — the expressions absorb part of the identity instead). A stronger
     // identity prior sat between (actor 1, weight 50: 1.9°, 45 mm, 0.063).
     int rgb_identity_frames = 0;
+    // The photometric term (RGB-only; photometric_model.h): every photometric_stride-th vertex of the
+    // dense set (the face fit's fitting set), its albedo averaged over the first albedo_frames tracked
+    // frames, Cauchy-robust at photometric_robust (intensity in [0, 1]).
+    int photometric_stride = 3;
+    int albedo_frames = 10;
+    float photometric_robust = 0.05f;
+    float photometric_min_gradient = 0.5f;  // |∂r/∂p| in intensity per metre (~1e-3 per px at 0.8 m)
+    float photometric_facing_cos = 0.3f;
     float jaw_weight_fraction = 0.3f;   // the 17 jaw contour landmarks' weight × this (a looser definition)
     float landmark_robust_px = 6.0f;    // Cauchy scale of the reprojection error
     // Lost in RGB-only mode: the tracked model's landmarks (17–67) lie farther than this on average

@@ -44,6 +44,21 @@ struct TrackLandmark2dPush {
 };
 HEADON_CHECK_SIZE(TrackLandmark2dPush, 32);
 
+// RGB-only mode's dense photometric term (facetrack/photometric.comp): per photometric vertex its
+// model colour (albedo × SH shading, fixed over the frame's iterations) and a visibility weight; the
+// frame as three vec4 per pixel: colour (RGB in [0, 1]), ∂/∂x and ∂/∂y of it (per pixel).
+struct TrackPhotometricPush {
+    vec4 intrinsics;         // fx, fy, cx, cy of the colour camera
+    uint width, height;      // of the colour frame
+    uint vertex_count;       // photometric vertices (3 constraints each: R, G, B)
+    uint first_vertex;       // their vertices start here in the constraint-vertex list
+    uint first_constraint;   // their constraints start here in the constraint buffer
+    float weight;            // per constraint, per unit² of intensity residual
+    float robust_scale;      // Cauchy scale of the intensity residual; 0: off
+    float min_gradient;      // |∂r/∂p| below this (intensity per metre): no constraint (flat image)
+};
+HEADON_CHECK_SIZE(TrackPhotometricPush, 48);
+
 HEADON_SHADER_NAMESPACE_END
 
 #endif
