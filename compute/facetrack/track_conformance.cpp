@@ -114,6 +114,124 @@ Check check_landmarks_2d(gpu::Context& context, graph::TransientPool& pool, face
     return check;
 }
 
+// The photometric constraints: direction and weight relative, the residual r (intensity, recovered
+// as |n|·n̂·(p − t)) absolute. Float: bilinear sums of ~0.5 intensities (~1e-7), the target's p − t
+// at ~1 cm against |p| ≈ 0.8 m (~1e-5 relative of r/|n|); 1e-4 holds that and catches a dropped
+// term (a missing −∂v/∂z component alone moves n by ~1e-1 here).
+constexpr double k_photometric_tol = 1e-4;
+
+// facetrack.photometric: the seeded model 2° and 5 mm from its true pose in a 320×240 frame of a
+// smooth procedural colour pattern with analytic gradients; seeded per-vertex appearances (every
+// 7th vertex invisible); written after the landmarks' constraints into the same buffer, as in
+// tracking — the check also asks that those survive.
+Check check_photometric(gpu::Context& context, graph::TransientPool& pool, face::FaceModelGpu& gpu_model,
+                        const face::FaceModel& model, const std::vector<double>& truth, const glm::dmat4& true_pose,
+                        const Intrinsics& camera, const std::string& suffix) {
+    const std::string name = "facetrack.photometric" + suffix;
+    auto failed = [&](const std::string& reason) { return Check{name, INFINITY, INFINITY, 0, false, "", reason}; };
+    std::vector<glm::vec4> frame(size_t(camera.width) * size_t(camera.height) * 3);
+    for (int y = 0; y < camera.height; ++y)
+        for (int x = 0; x < camera.width; ++x) {
+            const double u = x + 0.5, v = y + 0.5;
+            const glm::dvec3 a(0.05, 0.07, 0.04), b(0.06, 0.03, 0.08);
+            glm::dvec3 i(0.0), gx(0.0), gy(0.0);
+            for (int c = 0; c < 3; ++c) {
+                i[c] = 0.5 + 0.3 * std::sin(a[c] * u) * std::cos(b[c] * v);
+                gx[c] = 0.3 * a[c] * std::cos(a[c] * u) * std::cos(b[c] * v);
+                gy[c] = -0.3 * b[c] * std::sin(a[c] * u) * std::sin(b[c] * v);
+            }
+            const size_t k = (size_t(y) * size_t(camera.width) + size_t(x)) * 3;
+            frame[k] = glm::vec4(glm::vec3(i), 0.0f);
+            frame[k + 1] = glm::vec4(glm::vec3(gx), 0.0f);
+            frame[k + 2] = glm::vec4(glm::vec3(gy), 0.0f);
+        }
+    FaceTrackParams params;
+    std::vector<uint32_t> photometric;
+    const std::vector<uint32_t> dense = track_dense_vertices(model, params);
+    for (size_t i = 0; i < dense.size(); i += 3) photometric.push_back(dense[i]);
+    std::vector<uint32_t> vertices = model.landmarks.multi_pie_68;
+    for (uint32_t v : photometric) vertices.insert(vertices.end(), 3, v);
+    std::vector<glm::vec4> appearance;
+    uint32_t state = 7919u;
+    auto unit = [&state]() {
+        state = state * 1664525u + 1013904223u;
+        return float(state >> 8) / float(1u << 24);
+    };
+    for (size_t i = 0; i < photometric.size(); ++i)
+        appearance.emplace_back(0.2f + 0.6f * unit(), 0.2f + 0.6f * unit(), 0.2f + 0.6f * unit(), i % 7 == 3 ? 0.0f : 1.0f);
+    // Landmarks at the true pose's projection (their constraints must survive the photometric pass).
+    const std::vector<glm::dvec3> true_positions = face::reference::evaluate(model, truth);
+    landmarks::LandmarkPoints points{};
+    for (size_t l = 0; l < points.size(); ++l) {
+        const glm::dvec3 p(true_pose * glm::dvec4(true_positions[model.landmarks.multi_pie_68[l]], 1.0));
+        points[l] = {camera.fx * p.x / p.z + camera.cx + 1.0, camera.fy * p.y / p.z + camera.cy};
+    }
+    const std::vector<shader::TrackLandmark2d> records = landmark_2d_records(points, params);
+    const uint32_t landmark_count = uint32_t(records.size()), total = landmark_count + 3 * uint32_t(photometric.size());
+    const shader::TrackLandmark2dPush landmark_pc = landmark_2d_push(camera, landmark_count, 0, params);
+    const shader::TrackPhotometricPush push =
+        photometric_push(camera, uint32_t(photometric.size()), landmark_count, landmark_count, 30.0f, params);
+    const glm::dmat4 start = glm::translate(true_pose, glm::dvec3(0.003, 0.004, -0.002)) *
+                             glm::rotate(glm::dmat4(1.0), glm::radians(2.0), glm::dvec3(0, 0, 1));
+    std::vector<float> coefficients = face::pack_coefficients(
+        model, std::vector<float>(truth.begin(), truth.begin() + model.identity_count),
+        std::vector<float>(truth.begin() + model.identity_count, truth.end()));
+    std::vector<glm::vec4> positions;
+    std::vector<shader::FitConstraint> constraints;
+    {
+        graph::FrameGraph g(&context, &pool);
+        const face::FaceModelBuffers model_buffers = gpu_model.import(g);
+        shader::FaceFitState fit_state{};
+        fit_state.candidate_pose = fit_state.accepted_pose = glm::mat4(start);
+        const BufferHandle state_buffer = g.upload_new_buffer("facetrack.state", &fit_state, sizeof(fit_state));
+        const BufferHandle mesh = face::add_blendshapes(g, model_buffers, gpu_run::upload(g, "facetrack.coefficients", coefficients));
+        const BufferHandle vertex_buffer = gpu_run::upload(g, "facetrack.vertices", vertices);
+        BufferHandle c = add_track_landmarks_2d(g, state_buffer, mesh, vertex_buffer,
+                                                gpu_run::upload(g, "facetrack.landmarks_2d", records), landmark_pc, "", total);
+        c = add_track_photometric(g, state_buffer, mesh, vertex_buffer, gpu_run::upload(g, "facetrack.appearance", appearance),
+                                  gpu_run::upload(g, "facetrack.frame", frame), c, push, "");
+        gpu_run::read_into(g, "readback.facetrack.positions", mesh, positions);
+        gpu_run::read_into(g, "readback.facetrack.constraints", c, constraints);
+        if (auto ok = g.compile(); !ok) return failed("graph: " + ok.error().reason);
+        if (auto ok = g.execute(); !ok) return failed("GPU run failed: " + ok.error().reason);
+    }
+    if (constraints.size() != total || positions.size() != model.vertex_count()) return failed("readback size mismatch");
+    std::vector<glm::dvec3> gpu_positions;
+    for (const glm::vec4& p : positions) gpu_positions.emplace_back(p);
+    const std::vector<glm::dvec4> appearance_d(appearance.begin(), appearance.end());
+    const glm::dmat4 pose_f{glm::mat4(start)};
+    const auto cpu = reference::photometric_constraints(
+        pose_f, gpu_positions, vertices, landmark_count, appearance_d, frame, camera,
+        {.weight = push.weight, .robust_scale = push.robust_scale, .min_gradient = push.min_gradient});
+    conformance::ErrorStats error;
+    size_t used = 0, landmarks_kept = 0;
+    for (uint32_t i = 0; i < landmark_count; ++i) landmarks_kept += constraints[i].target.w > 0 || constraints[i].normal.w > 0 ? 1u : 0u;
+    for (size_t k = 0; k < cpu.size(); ++k) {
+        const shader::FitConstraint& g = constraints[landmark_count + k];
+        const facefit::reference::Constraint& c = cpu[k];
+        if (c.plane_weight == 0) {
+            error.add(g.normal.w != 0.0f || g.target.w != 0.0f ? INFINITY : 0.0);
+            continue;
+        }
+        ++used;
+        const glm::dvec3 p(pose_f * glm::dvec4(gpu_positions[vertices[landmark_count + k]], 1.0));
+        // What the face fit's rows are made of: the direction √w n̂ (= √W n) and the residual
+        // √w n̂·(p − t) (= √W r), both over √weight: relative, and intensity (× √(visibility · Cauchy)).
+        const glm::dvec3 g_dir = std::sqrt(double(g.normal.w)) * glm::dvec3(g.normal);
+        const glm::dvec3 c_dir = std::sqrt(c.plane_weight) * c.normal;
+        const double g_res = glm::dot(g_dir, p - glm::dvec3(g.target)), c_res = glm::dot(c_dir, p - c.target);
+        error.add(std::max(glm::length(g_dir - c_dir) / glm::length(c_dir), std::abs(g_res - c_res) / std::sqrt(double(push.weight))));
+    }
+    Check check = error.check(name, k_photometric_tol, "relative / intensity",
+                              std::to_string(used) + " of " + std::to_string(cpu.size()) + " constraints kept, " +
+                                  std::to_string(landmarks_kept) + " of 68 landmark constraints intact");
+    if (used < cpu.size() / 2 || landmarks_kept < 60) {
+        check.passed = false;
+        check.detail += ": too few constraints (or the landmarks' were overwritten)";
+    }
+    return check;
+}
+
 }  // namespace
 
 std::vector<Check> check_facetrack_kernels(gpu::Context& context, graph::TransientPool& pool,
@@ -258,6 +376,7 @@ std::vector<Check> check_facetrack_kernels(gpu::Context& context, graph::Transie
                                         std::to_string(true_positions.size()) + " vertices, window from target " +
                                             std::to_string(layout.first_target())));
     checks.push_back(check_landmarks_2d(context, pool, *gpu_model, model, truth, true_pose, camera, seed, suffix));
+    checks.push_back(check_photometric(context, pool, *gpu_model, model, truth, true_pose, camera, suffix));
     // The tracker's narrow Jacobian, normal equations and solve.
     const std::vector<Check> fit = facefit::check_facefit_kernels(context, pool, model, seed, facefit::tracker_fit_layout(model));
     checks.insert(checks.end(), fit.begin(), fit.end());

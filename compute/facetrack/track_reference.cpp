@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "compute/facetrack/photometric_model.h"
+
 namespace headon::facetrack::reference {
 
 std::vector<facefit::reference::Constraint> projective_correspondences(
@@ -69,6 +71,34 @@ std::vector<facefit::reference::Constraint> landmark_2d_constraints(
             }
         }
         out.push_back(c);
+    }
+    return out;
+}
+
+std::vector<facefit::reference::Constraint> photometric_constraints(
+    const glm::dmat4& pose, std::span<const glm::dvec3> positions, std::span<const uint32_t> constraint_vertices,
+    uint32_t first_vertex, std::span<const glm::dvec4> appearance, const std::vector<glm::vec4>& frame_records,
+    const Intrinsics& camera, const PhotometricRule& rule) {
+    const PhotometricFrame frame{camera.width, camera.height, frame_records};
+    std::vector<facefit::reference::Constraint> out(3 * appearance.size(), {glm::dvec3(0.0), 0.0, glm::dvec3(0.0), 0.0});
+    for (size_t i = 0; i < appearance.size(); ++i) {
+        const glm::dvec3 p(pose * glm::dvec4(positions[constraint_vertices[first_vertex + 3 * i]], 1.0));
+        const glm::dvec4 a = appearance[i];
+        if (!(a.w > 0) || p.z < 0.05) continue;
+        const PhotometricSample s =
+            sample_photometric(frame, {camera.fx * p.x / p.z + camera.cx, camera.fy * p.y / p.z + camera.cy});
+        if (!s.inside) continue;
+        const glm::dvec3 du(camera.fx / p.z, 0.0, -camera.fx * p.x / (p.z * p.z));
+        const glm::dvec3 dv(0.0, camera.fy / p.z, -camera.fy * p.y / (p.z * p.z));
+        for (int c = 0; c < 3; ++c) {
+            const double r = a[c] - s.colour[c];
+            const glm::dvec3 n = -(s.gx[c] * du + s.gy[c] * dv);
+            const double nn = glm::dot(n, n);
+            if (nn < rule.min_gradient * rule.min_gradient) continue;
+            const double robust = rule.robust_scale > 0 ? 1.0 / (1.0 + r * r / (rule.robust_scale * rule.robust_scale)) : 1.0;
+            const double w = a.w * rule.weight * robust;
+            out[3 * i + size_t(c)] = {p - (r / nn) * n, 0.0, n / std::sqrt(nn), w * nn};
+        }
     }
     return out;
 }

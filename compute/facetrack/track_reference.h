@@ -42,4 +42,17 @@ std::vector<facefit::reference::Constraint> landmark_2d_constraints(
     uint32_t first_vertex, std::span<const Landmark2d> landmarks, const Intrinsics& camera, double robust_scale_px,
     double min_depth_m);
 
+// RGB-only mode's photometric kernel (glsl/facetrack/photometric.comp): per photometric vertex i
+// (its vertex constraint_vertices[first_vertex + 3i]) and channel c, with the frame sampled
+// bilinearly where the pose projects it: r = C_c − I_c, n = −(∂I_c/∂x ∂u/∂p + ∂I_c/∂y ∂v/∂p); no
+// constraint where the appearance's visibility is 0, the sample falls outside or |n| < min_gradient;
+// else normal n/|n| with weight W·|n|² (W = visibility · weight · Cauchy(r)) and target p − (r/|n|²) n.
+struct PhotometricRule {
+    double weight = 0, robust_scale = 0, min_gradient = 0;
+};
+std::vector<facefit::reference::Constraint> photometric_constraints(
+    const glm::dmat4& pose, std::span<const glm::dvec3> positions, std::span<const uint32_t> constraint_vertices,
+    uint32_t first_vertex, std::span<const glm::dvec4> appearance, const std::vector<glm::vec4>& frame_records,
+    const Intrinsics& camera, const PhotometricRule& rule);
+
 }  // namespace headon::facetrack::reference

@@ -15,9 +15,9 @@ TEST_F(FaceTrackKernels, ConformanceAgainstCpuReference) {
     HEADON_REQUIRE_FACE_MODEL(f);
     graph::TransientPool pool(gpu_context());
     const auto checks = facetrack::check_facetrack_kernels(gpu_context(), pool, f->model, 1);
-    // The projective correspondences, the windowed blendshapes, the RGB-only 2-D landmarks, then the face fit's four kernels in the
+    // The projective correspondences, the windowed blendshapes, the RGB-only 2-D landmarks and photometric term, then the face fit's four kernels in the
     // tracker's narrow layout.
-    ASSERT_EQ(checks.size(), 7u);
+    ASSERT_EQ(checks.size(), 8u);
     for (const auto& c : checks) {
         EXPECT_TRUE(c.passed) << c.name << ": max " << c.max_err << " rms " << c.rms_err << " tol " << c.tolerance << " "
                               << c.detail;

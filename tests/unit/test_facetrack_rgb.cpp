@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "compute/facetrack/landmark_start.h"
+#include "compute/facetrack/photometric_model.h"
 #include "compute/facetrack/track_eval.h"
 #include "compute/facetrack/track_reference.h"
 #include "compute/facetrack/track_rgb_passes.h"
@@ -142,4 +143,108 @@ TEST(FaceTrackRgbAgreement, MeasuresDistanceToTheDetectorAndJitterOnStillFramesO
     EXPECT_EQ(a.still_frames, 2u);
     EXPECT_NEAR(a.detector_jitter_px, 0.5, 1e-9);
     EXPECT_NEAR(a.jitter_px, 0.5, 0.1);
+}
+
+namespace {
+
+// A frame whose colour is linear in the pixel position: I_c = 0.2 + 0.1 c + a_c u + b_c v.
+facetrack::PhotometricFrame linear_frame(int width, int height, glm::dvec3 a, glm::dvec3 b) {
+    facetrack::PhotometricFrame f{width, height, {}};
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const double u = x + 0.5, v = y + 0.5;
+            glm::dvec3 i;
+            for (int c = 0; c < 3; ++c) i[c] = 0.2 + 0.1 * c + a[c] * u + b[c] * v;
+            f.records.emplace_back(glm::vec3(i), 0.0f);
+            f.records.emplace_back(glm::vec3(a), 0.0f);
+            f.records.emplace_back(glm::vec3(b), 0.0f);
+        }
+    return f;
+}
+
+}  // namespace
+
+TEST(FaceTrackRgbPhotometric, SamplesBilinearlyAtPixelCentresPlusAHalf) {
+    const auto f = linear_frame(20, 10, {0.01, 0.002, -0.003}, {0.004, -0.001, 0.002});
+    const auto s = facetrack::sample_photometric(f, {7.25, 3.8});
+    ASSERT_TRUE(s.inside);
+    for (int c = 0; c < 3; ++c) {
+        const double a[3] = {0.01, 0.002, -0.003}, b[3] = {0.004, -0.001, 0.002};
+        EXPECT_NEAR(s.colour[c], 0.2 + 0.1 * c + a[c] * 7.25 + b[c] * 3.8, 1e-6);
+        EXPECT_NEAR(s.gx[c], a[c], 1e-7);
+    }
+    EXPECT_FALSE(facetrack::sample_photometric(f, {0.2, 3.0}).inside);   // left of the first texel centre
+    EXPECT_FALSE(facetrack::sample_photometric(f, {19.8, 3.0}).inside);  // right of the last
+}
+
+TEST(FaceTrackRgbPhotometric, ConstraintEnergyIsTheWeightedResidualAndItsRowPredictsTheChange) {
+    // On a linear image the residual's change with the vertex position is the constraint's
+    // linearisation up to the projection's curvature (second order in the step).
+    const auto f = linear_frame(640, 480, {0.002, -0.001, 0.0015}, {0.001, 0.002, -0.0005});
+    const glm::dvec3 p(0.04, -0.03, 0.8);
+    const std::vector<glm::dvec3> positions{p};
+    const std::vector<uint32_t> vertices{0, 0, 0};
+    const std::vector<glm::dvec4> appearance{{0.6, 0.5, 0.4, 1.0}};
+    const facetrack::reference::PhotometricRule rule{.weight = 2.0, .robust_scale = 0, .min_gradient = 0.1};
+    auto residuals = [&](glm::dvec3 q) {
+        const auto s = facetrack::sample_photometric(f, {k_camera.fx * q.x / q.z + k_camera.cx, k_camera.fy * q.y / q.z + k_camera.cy});
+        return glm::dvec3(appearance[0]) - s.colour;
+    };
+    const auto c = facetrack::reference::photometric_constraints(glm::dmat4(1.0), positions, vertices, 0, appearance,
+                                                                 f.records, k_camera, rule);
+    ASSERT_EQ(c.size(), 3u);
+    const glm::dvec3 r = residuals(p);
+    const glm::dvec3 step(0.001, -0.0005, 0.002);
+    const glm::dvec3 r_moved = residuals(p + step);
+    for (int k = 0; k < 3; ++k) {
+        ASSERT_GT(c[size_t(k)].plane_weight, 0.0);
+        const double projected = glm::dot(c[size_t(k)].normal, p - c[size_t(k)].target);
+        EXPECT_NEAR(c[size_t(k)].plane_weight * projected * projected, rule.weight * r[k] * r[k], 1e-9) << k;
+        // √(w) n̂·δ = √W (∂r/∂p)·δ.
+        const double predicted = std::sqrt(c[size_t(k)].plane_weight / rule.weight) * glm::dot(c[size_t(k)].normal, step);
+        EXPECT_NEAR(r[k] + predicted, r_moved[k], 1e-2 * std::abs(r_moved[k] - r[k]) + 1e-6) << k;  // curvature: ~δz/z
+    }
+    // Invisible: nothing.
+    const std::vector<glm::dvec4> hidden{{0.6, 0.5, 0.4, 0.0}};
+    const auto none = facetrack::reference::photometric_constraints(glm::dmat4(1.0), positions, vertices, 0, hidden,
+                                                                    f.records, k_camera, rule);
+    for (const auto& k : none) EXPECT_EQ(k.plane_weight, 0.0);
+}
+
+TEST(FaceTrackRgbPhotometric, LightingFitRecoversKnownShAndAlbedoDividesItOut) {
+    // Vertices whose normals cover the front hemisphere, unit albedo, lit by known SH: the fit returns it;
+    // then a vertex's albedo is its colour over that shading.
+    raster::ShCoefficients truth{};
+    truth[0] = {0.8, 0.7, 0.6};
+    raster::add_directional_light(truth, glm::normalize(glm::dvec3(0.3, -0.5, -1.0)), {0.5, 0.45, 0.4});
+    facetrack::PhotometricModel::View view;
+    std::vector<uint32_t> vertices;
+    for (int i = 0; i < 200; ++i) {
+        const double a = 0.1 * i, b = 0.37 * i;
+        const glm::dvec3 n = glm::normalize(glm::dvec3(std::sin(a) * 2.5, std::cos(b) * 2.5, -1.0));  // a face's spread of normals
+        const std::array<double, 9> y = raster::sh_basis(n);
+        glm::dvec3 colour(0.0);
+        for (size_t k = 0; k < 9; ++k) colour += y[k] * truth[k];
+        vertices.push_back(uint32_t(i));
+        view.positions.emplace_back(0.0, 0.0, 0.8);
+        view.normals.push_back(n);
+        view.samples.push_back({true, colour, glm::dvec3(0.0), glm::dvec3(0.0)});
+        view.visible.push_back(true);
+    }
+    facetrack::PhotometricModel model(vertices, 1, 0.3);
+    const raster::ShCoefficients fitted = model.fit_lighting(view);
+    for (int i = 0; i < 200; i += 17) {
+        const std::array<double, 9> y = raster::sh_basis(view.normals[size_t(i)]);
+        glm::dvec3 s(0.0);
+        for (size_t k = 0; k < 9; ++k) s += y[k] * fitted[k];
+        EXPECT_NEAR(s.x, view.samples[size_t(i)].colour.x, 1e-3) << i;  // shading reproduced (the ridge: ~1e-4)
+    }
+    EXPECT_FALSE(model.has_albedo());
+    model.add_albedo_frame(view, fitted);
+    EXPECT_TRUE(model.albedo_fixed());
+    const std::vector<glm::vec4> appearance = model.appearance(view, fitted);
+    for (int i = 0; i < 200; i += 23) {
+        EXPECT_EQ(appearance[size_t(i)].w, 1.0f);
+        EXPECT_NEAR(appearance[size_t(i)].y, view.samples[size_t(i)].colour.y, 1e-5) << i;  // albedo 1 × shading
+    }
 }
