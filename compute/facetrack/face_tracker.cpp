@@ -133,6 +133,21 @@ std::vector<glm::dvec3> FaceTracker::landmark_positions() const {
     return out;
 }
 
+double FaceTracker::landmark_error_px(const landmarks::LandmarkPoints& points) const {
+    const std::vector<glm::dvec3> vertices = landmark_positions();
+    double sum = 0;
+    size_t used = 0;
+    for (size_t l = k_first_lifted; l < vertices.size() && l < points.size(); ++l) {
+        const glm::dvec2 q = points[l];
+        if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
+        const glm::dvec3 c(m_pose * glm::dvec4(vertices[l], 1.0));
+        if (!(c.z > 0)) return INFINITY;
+        sum += glm::length(glm::dvec2(m_depth.fx * c.x / c.z + m_depth.cx, m_depth.fy * c.y / c.z + m_depth.cy) - q);
+        ++used;
+    }
+    return used ? sum / double(used) : INFINITY;
+}
+
 TrackedFace& FaceTracker::finish(TrackedFace& out, std::chrono::steady_clock::time_point wall_start) const {
     out.model_to_camera = m_pose;
     out.identity.assign(m_coefficients.begin(), m_coefficients.begin() + m_model.identity_count);
@@ -273,7 +288,8 @@ Result<TrackedFace> FaceTracker::track_rgb(const Image<glm::u8vec3>* colour,
                               [](const TrackStage& s) { return s.photometric_weight > 0; });
     std::optional<PhotometricFrame> frame;
     if (photometric_wanted) frame = photometric_frame(*colour);
-    if (frame && !restart && m_photometric->has_albedo()) {
+    if (frame && !restart && m_photometric->has_albedo() &&
+        landmark_error_px(*points) <= double(m_params.photometric_max_start_px)) {
         const PhotometricModel::View view = m_photometric->view(m_model, m_coefficients, m_pose, *frame, m_depth);
         problem.appearance = m_photometric->appearance(view, m_photometric->fit_lighting(view));
         problem.photometric_count = uint32_t(problem.appearance.size());
@@ -309,21 +325,7 @@ Result<TrackedFace> FaceTracker::track_rgb(const Image<glm::u8vec3>* colour,
     m_pose = pose;
     std::copy(state.accepted, state.accepted + HEADON_FACE_MAX_TARGETS, m_coefficients.begin());
     // How far the model's fixed landmarks (17–67) stay from the detected ones.
-    const std::vector<glm::dvec3> vertices = landmark_positions();
-    double sum = 0;
-    size_t used = 0;
-    for (size_t l = k_first_lifted; l < vertices.size() && l < points->size(); ++l) {
-        const glm::dvec2 q = (*points)[l];
-        if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
-        const glm::dvec3 c(m_pose * glm::dvec4(vertices[l], 1.0));
-        if (!(c.z > 0)) {
-            sum = INFINITY;
-            break;
-        }
-        sum += glm::length(glm::dvec2(m_depth.fx * c.x / c.z + m_depth.cx, m_depth.fy * c.y / c.z + m_depth.cy) - q);
-        ++used;
-    }
-    out.landmark_px = used ? sum / double(used) : INFINITY;
+    out.landmark_px = landmark_error_px(*points);
     if (!(out.landmark_px <= double(m_params.rgb_max_landmark_px))) {
         m_pose = previous_pose;  // keep the last good parameters
         m_coefficients = previous;

@@ -83,6 +83,8 @@ private:
     Result<TrackedFace> track_rgb(const Image<glm::u8vec3>* colour, const std::optional<landmarks::LandmarkPoints>& points);
     // Model-space positions of the 68 landmark vertices at the current coefficients.
     std::vector<glm::dvec3> landmark_positions() const;
+    // Mean distance of the model's landmarks 17–67, at the current parameters, to `points` (px).
+    double landmark_error_px(const landmarks::LandmarkPoints& points) const;
     // Fills the parameters the tracker holds (this frame's when tracked, else the last good ones).
     TrackedFace& finish(TrackedFace& out, std::chrono::steady_clock::time_point wall_start) const;
 

@@ -108,6 +108,10 @@ struct FaceTrackParams {
     float photometric_robust = 0.05f;
     float photometric_min_gradient = 0.5f;  // |∂r/∂p| in intensity per metre (~1e-3 per px at 0.8 m)
     float photometric_facing_cos = 0.3f;
+    // A frame whose start (the previous frame's result) lies farther than this from its landmarks
+    // moved fast: its shading and visibility, fixed at the start, would be wrong, so it is fitted to
+    // the landmarks alone.
+    float photometric_max_start_px = 5.0f;
     float jaw_weight_fraction = 0.3f;   // the 17 jaw contour landmarks' weight × this (a looser definition)
     float landmark_robust_px = 6.0f;    // Cauchy scale of the reprojection error
     // Lost in RGB-only mode: the tracked model's landmarks (17–67) lie farther than this on average
