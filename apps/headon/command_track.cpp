@@ -286,6 +286,11 @@ int run_track(Args& args) {
     size_t face_lost = 0;
     for (const auto& f : tracked) face_lost += f.face.tracked ? 0 : 1;
     report["face_lost_frames"] = face_lost;
+    if (rgb_only) {  // frames whose solve had the photometric term (once the albedo exists, not at restarts or fast motion)
+        size_t photometric = 0;
+        for (const auto& f : tracked) photometric += f.face.photometric_count > 0 ? 1 : 0;
+        report["photometric_frames"] = photometric;
+    }
     if (face_lost) std::printf("the face was lost in %zu of %zu frames (their lines say why)\n", face_lost, frames);
     if (!tracked.empty()) {
         nlohmann::json passes = nlohmann::json::object();

@@ -16,7 +16,8 @@
 // are fitted in 2-D (track_rgb_passes.h: reprojection, the jaw only across its contour), the start
 // and restart are PnP of the current identity's landmark vertices (landmark_start.h), and a frame is
 // lost when no face was detected or the model's landmarks stay farther than rgb_max_landmark_px
-// from the detected ones after the solve.
+// from the detected ones after the solve. The identity is held at the mean there by default
+// (rgb_identity_frames: 2-D landmarks cannot separate a face's size from its distance).
 //
 // With the colour (the three-argument track), RGB-only mode adds the dense photometric term once the
 // albedo exists (photometric_model.h: albedo from the first frames, SH lighting per frame).

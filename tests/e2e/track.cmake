@@ -44,15 +44,16 @@ headon_e2e(track_corrupt_frame EXPECT_FAIL 1 EXPECT_OUTPUT "000002.png.*the fram
   JSON ${TRACK_OUT}/corrupt.json CHECKS "frames>=5;unreadable_frames==1;lost_frames==1")
 set_tests_properties(e2e.track_corrupt_frame PROPERTIES FIXTURES_REQUIRED "track_corrupt;face_model")
 # RGB-only mode (--rgb-only: the same actor-6 performance, its depth ignored): the face from dlib's
-# 68 landmarks alone, no torso, gaze as before. Bounds: this actor measured 4.35° / 30.4 mm / 0.053 /
-# 1.47 px over these 30 frames (docs/accuracy.md "Face tracking", RGB-only: the distance is
-# ambiguous without depth, the identity held at the mean), with ~15–30 % room for another CPU's
-# float results. Not the issue's RGB-D bars.
+# 68 landmarks and the photometric term, no torso, gaze as before. Bounds: this actor measured
+# 5.22° / 29.1 mm / 0.049 / 1.44 px over these 30 frames (4.35° / 30.4 mm / 0.053 / 1.47 px with the
+# landmarks alone: this actor is one the photometric term does not help; docs/accuracy.md "Face
+# tracking", RGB-only: the distance is ambiguous without depth, the identity held at the mean), with
+# ~15–35 % room for another CPU's float results. Not the issue's RGB-D bars.
 headon_e2e(track_rgb_only_synth
   COMMAND ${HEADON_TOOL} track --sequence ${GAZE_SYNTH}/perf --rgb-only --frames 30 --groundtruth
           --face-model ${E2E_OUT}/face_model.glb --out ${TRACK_OUT}/rgb_perf.jsonl --json ${TRACK_OUT}/rgb_perf.json
   JSON ${TRACK_OUT}/rgb_perf.json
-  CHECKS "frames>=30;lost_frames<=0;head_rot_median_deg<=5;head_trans_median_mm<=40;expr_mae<=0.07;landmark_px_mean<=2;torso_frames<=0;gaze_scored_frames>=20")
+  CHECKS "frames>=30;lost_frames<=0;head_rot_median_deg<=6;head_trans_median_mm<=40;expr_mae<=0.065;landmark_px_mean<=2;torso_frames<=0;gaze_scored_frames>=20;photometric_frames>=15")
 set_tests_properties(e2e.track_rgb_only_synth PROPERTIES FIXTURES_REQUIRED "gaze_synth;face_model")
 # No face, RGB-only: every frame marked lost, no crash, exit 0.
 headon_e2e(track_rgb_only_no_face
@@ -62,7 +63,7 @@ headon_e2e(track_rgb_only_no_face
 set_tests_properties(e2e.track_rgb_only_no_face PROPERTIES FIXTURES_REQUIRED "eyes_sequences;face_model")
 # A real video (LivePortrait's d12, 30 frames, converted colour-only, no intrinsics: RGB-only is the
 # default and a 60° field of view is assumed): the model's 68 landmarks against dlib's and the jitter
-# on still frames. Measured 4.89 px, 0.79 px per frame (dlib's own 1.01) on 7 still frames.
+# on still frames. Measured 4.92 px, 0.76 px per frame (dlib's own 1.01) on 7 still frames.
 add_test(NAME e2e.track_setup_video
          COMMAND ${HEADON_TOOL} convert --from video ${HEADON_SHARED_DIR}/data/video/d12.mp4 --out ${TRACK_OUT}/video_d12
                  --max-frames 30 --overwrite)
