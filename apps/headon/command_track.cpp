@@ -268,9 +268,13 @@ int run_track(Args& args) {
         }
         line["tracking"] = tracking_json(*result);
         lines << line.dump() << '\n';
-        progress.update(f + 1, "face %s (%u of %u points), torso %s", result->face.tracked ? "tracked" : "lost",
-                        result->face.dense_kept, result->face.dense_count,
-                        result->torso ? (result->torso->lost ? "lost" : "tracked") : (result->torso_building ? "building" : "none"));
+        if (rgb_only)
+            progress.update(f + 1, "face %s (landmarks %.1f px, %u photometric points), no torso (RGB-only)",
+                            result->face.tracked ? "tracked" : "lost", result->face.landmark_px, result->face.photometric_count);
+        else
+            progress.update(f + 1, "face %s (%u of %u points), torso %s", result->face.tracked ? "tracked" : "lost",
+                            result->face.dense_kept, result->face.dense_count,
+                            result->torso ? (result->torso->lost ? "lost" : "tracked") : (result->torso_building ? "building" : "none"));
         tracked.push_back(std::move(*result));
         detected.push_back(points);
     }
