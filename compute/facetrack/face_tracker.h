@@ -12,8 +12,16 @@
 // a loss, start from the current identity's landmark vertices rigidly aligned to the lifted
 // landmarks (a loss: too few dense matches after the solve, or no landmarks to start from).
 //
-// Not yet here (issue 11): the photometric term with spherical-harmonics lighting and albedo, and
-// the RGB-only mode that needs it.
+// RGB-only mode (FaceTrackParams::rgb_only, for ordinary webcams): no depth is read; the 68 landmarks
+// are fitted in 2-D (track_rgb_passes.h: reprojection, the jaw only across its contour), the start
+// and restart are PnP of the current identity's landmark vertices (landmark_start.h), and a frame is
+// lost when no face was detected or the model's landmarks stay farther than rgb_max_landmark_px
+// from the detected ones after the solve. The identity is held at the mean there by default
+// (rgb_identity_frames: 2-D landmarks cannot separate a face's size from its distance).
+//
+// With the colour (the three-argument track), RGB-only mode adds the dense photometric term once the
+// albedo exists (photometric_model.h: albedo from the first frames, SH lighting per frame).
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -24,6 +32,7 @@
 
 #include "compute/common/persistent_buffer.h"
 #include "compute/face/blendshape_passes.h"
+#include "compute/facetrack/photometric_model.h"
 #include "compute/facetrack/track_params.h"
 #include "compute/landmarks/face_landmarks.h"
 #include "engine/gpu/context.h"
@@ -40,6 +49,8 @@ struct TrackedFace {
     std::vector<double> identity, expression;
     uint32_t dense_count = 0, dense_kept = 0;  // of the last evaluation
     size_t landmarks_lifted = 0;
+    double landmark_px = 0;  // RGB-only: mean reprojection error of landmarks 17–67 after the solve
+    uint32_t photometric_count = 0;  // RGB-only: photometric vertices with an appearance this frame (0: term off)
     double energy = 0;
     double gpu_ms = 0, wall_ms = 0;
     std::vector<std::pair<std::string, double>> pass_ms;  // GPU time per kind of pass
@@ -49,7 +60,8 @@ struct TrackedFace {
 class FaceTracker {
 public:
     // `model_gpu` must outlive the tracker. `depth` is the depth camera; landmarks are given in its
-    // pixels (registered colour and depth). Errors: invalid intrinsics or parameters, no stages.
+    // pixels (registered colour and depth); in RGB-only mode it is the colour camera. Errors: invalid
+    // intrinsics or parameters, no stages.
     static Result<std::unique_ptr<FaceTracker>> create(gpu::Context& context, const face::FaceModel& model,
                                                        face::FaceModelGpu& model_gpu, const Intrinsics& depth,
                                                        const FaceTrackParams& params = {});
@@ -57,6 +69,9 @@ public:
     // One frame: its depth (the camera's size, millimetres) and its landmarks when a detector found
     // the face (nullopt: none). Errors: a frame of another size, a GPU failure.
     Result<TrackedFace> track(const Image<uint16_t>& depth_mm, const std::optional<landmarks::LandmarkPoints>& points);
+    // The same with the frame's colour (the camera's size), which RGB-only mode's photometric term reads.
+    Result<TrackedFace> track(const Image<glm::u8vec3>& colour, const Image<uint16_t>& depth_mm,
+                              const std::optional<landmarks::LandmarkPoints>& points);
 
     // Forget the track (the next frame starts from its landmarks); the identity is kept.
     void reset() { m_tracking = false; }
@@ -66,6 +81,13 @@ private:
     FaceTracker(gpu::Context& context, const face::FaceModel& model, face::FaceModelGpu& model_gpu,
                 const Intrinsics& depth, const FaceTrackParams& params);
     std::optional<glm::dmat4> rigid_start(const std::vector<glm::vec4>& lifted) const;
+    Result<TrackedFace> track_rgb(const Image<glm::u8vec3>* colour, const std::optional<landmarks::LandmarkPoints>& points);
+    // Model-space positions of the 68 landmark vertices at the current coefficients.
+    std::vector<glm::dvec3> landmark_positions() const;
+    // Mean distance of the model's landmarks 17–67, at the current parameters, to `points` (px).
+    double landmark_error_px(const landmarks::LandmarkPoints& points) const;
+    // Fills the parameters the tracker holds (this frame's when tracked, else the last good ones).
+    TrackedFace& finish(TrackedFace& out, std::chrono::steady_clock::time_point wall_start) const;
 
     gpu::Context& m_context;
     const face::FaceModel& m_model;
@@ -74,7 +96,8 @@ private:
     FaceTrackParams m_params;
     graph::TransientPool m_pool;
     std::vector<uint32_t> m_dense, m_landmark_vertices;  // landmark vertices: iBUG 17–67 (the jaw contour is not a fixed point)
-    std::optional<passes::PersistentBuffer> m_constraint_vertices;  // m_dense, then m_landmark_vertices
+    std::optional<passes::PersistentBuffer> m_constraint_vertices;  // m_dense, then m_landmark_vertices (RGB-only: the 68, then each photometric vertex 3 times)
+    std::unique_ptr<PhotometricModel> m_photometric;                // RGB-only
     bool m_tracking = false;
     int m_identity_frames = 0;
     glm::dmat4 m_pose{1.0};

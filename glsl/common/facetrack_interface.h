@@ -22,6 +22,43 @@ struct TrackCorrespondencePush {
 };
 HEADON_CHECK_SIZE(TrackCorrespondencePush, 64);
 
+// RGB-only mode: one of the 68 detected landmarks (facetrack/landmarks_2d.comp). A point landmark
+// pulls its model vertex onto the camera ray through `pixel`; a contour landmark (the jaw, which
+// follows the visible silhouette, not a fixed vertex) only across the contour: onto the plane
+// through the camera centre that holds the ray and the contour's image tangent.
+struct TrackLandmark2d {
+    vec2 pixel;       // detected position (pixel centres at +0.5)
+    float weight;     // per px² of reprojection error; 0: unused
+    float contour;    // 1: a contour landmark (tangent below), 0: a point
+    vec2 tangent;     // the contour's image direction at the landmark (unit), contour landmarks only
+    float pad0, pad1;
+};
+HEADON_CHECK_SIZE(TrackLandmark2d, 32);
+
+struct TrackLandmark2dPush {
+    vec4 intrinsics;        // fx, fy, cx, cy of the colour camera
+    uint landmark_count;
+    uint first_vertex;      // the landmarks' vertices start here in the constraint-vertex list
+    float robust_scale_px;  // Cauchy weight 1 / (1 + (e / scale)²) of a reprojection error e; 0: off
+    float min_depth_m;      // a vertex nearer (or behind the camera) gets no constraint
+};
+HEADON_CHECK_SIZE(TrackLandmark2dPush, 32);
+
+// RGB-only mode's dense photometric term (facetrack/photometric.comp): per photometric vertex its
+// model colour (albedo × SH shading, fixed over the frame's iterations) and a visibility weight; the
+// frame as three vec4 per pixel: colour (RGB in [0, 1]), ∂/∂x and ∂/∂y of it (per pixel).
+struct TrackPhotometricPush {
+    vec4 intrinsics;         // fx, fy, cx, cy of the colour camera
+    uint width, height;      // of the colour frame
+    uint vertex_count;       // photometric vertices (3 constraints each: R, G, B)
+    uint first_vertex;       // their vertices start here in the constraint-vertex list
+    uint first_constraint;   // their constraints start here in the constraint buffer
+    float weight;            // per constraint, per unit² of intensity residual
+    float robust_scale;      // Cauchy scale of the intensity residual; 0: off
+    float min_gradient;      // |∂r/∂p| below this (intensity per metre): no constraint (flat image)
+};
+HEADON_CHECK_SIZE(TrackPhotometricPush, 48);
+
 HEADON_SHADER_NAMESPACE_END
 
 #endif
