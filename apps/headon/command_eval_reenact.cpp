@@ -83,6 +83,7 @@ int run_eval_reenact(Args& args) {
     auto session = ReenactSession::open(*gpu, options, "eval reenact");
     if (!session) return fail(session.error().reason);
     const io::RigBundle& rig = *session->rig;
+    if (!session->source) return fail("--source must be a synthetic sequence with ground truth, not a video");
     auto truth = facetrack::read_face_truth(*session->source, session->model->expression_count);
     if (!truth) return fail(truth.error().reason);
     std::optional<io::Sequence> compare_to;

@@ -26,14 +26,16 @@ namespace {
 
 void print_reenact_help() {
     std::puts(
-        "usage: headon reenact --rig RIGDIR --source DIR --out OUT.mp4|DIR [options]\n"
+        "usage: headon reenact --rig RIGDIR --source DIR|VIDEO --out OUT.mp4|DIR [options]\n"
         "\n"
         "The rig's target does what the source does: the source's head pose, torso, expression and gaze\n"
         "are tracked, carried onto the target's skeleton and blendshapes, and the target's video is\n"
         "re-rendered (video-based rendering), the source's mouth interior blended in.\n"
         "\n"
         "  --rig RIGDIR          the target's rig (`headon calibrate`)\n"
-        "  --source DIR          an RGB-D sequence of the source (registered colour and depth)\n"
+        "  --source DIR|VIDEO    the source: a sequence (RGB-D with registered colour and depth, or RGB only),\n"
+        "                        or a video file (RGB only, a 60 deg horizontal field of view assumed)\n"
+        "  --rgb-only            track an RGB-D source from its colour alone (as a webcam would be)\n"
         "  --out OUT.mp4|DIR     the reenacted video (or PNG frames); on a bad source frame it holds every\n"
         "                        frame before it\n"
         "  --side-by-side        the video shows the source (scaled to the output's height) | the target\n"
@@ -87,6 +89,9 @@ int run_reenact(Args& args) {
     if (!gpu) return 1;
     auto session = ReenactSession::open(*gpu, options, "reenact");
     if (!session) return fail(session.error().reason);
+    if (session->assumed_intrinsics)
+        std::printf("%s has no colour intrinsics: assuming a 60 deg horizontal field of view (fx = fy = %.1f)\n",
+                    session->source_name.c_str(), session->source_camera.fx);
     const io::RigBundle& rig = session->reenactor->rig();
     const Intrinsics& source_camera = session->source_camera;
     const int width = rig.colour.width, height = rig.colour.height;

@@ -13,6 +13,7 @@
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
 #include "apps/headon/progress.h"
+#include "apps/headon/source_camera.h"
 #include "compute/facetrack/source_tracker.h"
 #include "compute/facetrack/track_eval.h"
 #include "compute/landmarks/dlib_landmarks.h"
@@ -116,39 +117,18 @@ int run_track(Args& args) {
 
     auto sequence = io::open_sequence(*sequence_dir);
     if (!sequence) return fail(sequence.error().reason);
-    if (!sequence->info.color)
-        return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) + " has no colour frames");
+    const std::string named = "sequence " + headon::quoted(fs::path(*sequence_dir));
+    auto chosen = choose_source_camera(sequence->info, rgb_only_asked, named);
+    if (!chosen) return fail(chosen.error().reason);
     const bool has_depth = sequence->info.depth && sequence->info.depth->calibration;
-    const bool rgb_only = rgb_only_asked || !has_depth;
-    Intrinsics camera;
-    bool assumed_intrinsics = false;
-    if (rgb_only) {
-        if (sequence->info.color->calibration) {
-            camera = sequence->info.color->calibration->pinhole;
-        } else {
-            // A video file says nothing about its lens: a webcam's ~60° horizontal field of view is
-            // assumed (the pose's distance scales with the focal length; the landmark figures do not).
-            const double w = double(sequence->info.color->width), h = double(sequence->info.color->height);
-            const double f = 0.5 * w / std::tan(30.0 * M_PI / 180.0);
-            camera = {.fx = f, .fy = f, .cx = 0.5 * w, .cy = 0.5 * h, .width = int(w), .height = int(h)};
-            assumed_intrinsics = true;
-            std::printf("sequence %s has no colour intrinsics: assuming a 60 deg horizontal field of view (fx = fy = %.1f)\n",
-                        headon::quoted(fs::path(*sequence_dir)).c_str(), f);
-        }
-        // The studio's ground truth is in the depth camera: only comparable when that is the colour's.
-        if (groundtruth && has_depth && !(sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0)))
-            return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
-                        ": --groundtruth with --rgb-only needs colour and depth to be one camera");
-    } else {
-        camera = sequence->info.depth->calibration->pinhole;
-        const bool registered = sequence->info.color->calibration &&
-                                sequence->info.color->calibration->pinhole.width == camera.width &&
-                                sequence->info.color->calibration->pinhole.height == camera.height &&
-                                sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0);
-        if (!registered)
-            return fail("sequence " + headon::quoted(fs::path(*sequence_dir)) +
-                        ": colour and depth are not one camera (registering them first is not built yet)");
-    }
+    const bool rgb_only = chosen->rgb_only;
+    const Intrinsics camera = chosen->camera;
+    const bool assumed_intrinsics = chosen->assumed_intrinsics;
+    if (assumed_intrinsics)
+        std::printf("%s has no colour intrinsics: assuming a 60 deg horizontal field of view (fx = fy = %.1f)\n", named.c_str(), camera.fx);
+    // The studio's ground truth is in the depth camera: only comparable when that is the colour's.
+    if (rgb_only && groundtruth && has_depth && !(sequence->info.depth_to_color && *sequence->info.depth_to_color == glm::dmat4(1.0)))
+        return fail(named + ": --groundtruth with --rgb-only needs colour and depth to be one camera");
     std::optional<io::RigBundle> rig;
     // The rig's face placed on the source's head (compute/reenact/motion_transfer.h, "source_aligned").
     std::optional<reenact::MotionTransfer> transfer;

@@ -1,8 +1,12 @@
 #include "apps/headon/reenact_session.h"
 
 #include <cstdio>
+#include <cstring>
+
+#include <opencv2/imgproc.hpp>
 
 #include "apps/headon/face_model_source.h"
+#include "apps/headon/source_camera.h"
 #include "engine/util/quoted.h"
 
 namespace headon::cli {
@@ -16,6 +20,7 @@ int read_reenact_options(Args& args, const char* command, ReenactOptions& option
     options.ict = args.value("--ict").value_or(std::string(HEADON_SHARED_DIR) + "/assets/ict-facekit.tar.xz");
     options.landmarks = args.value("--landmarks").value_or("dlib");
     options.frame_limit = args.integer("--frames", 1, 10'000'000);
+    options.rgb_only = args.flag("--rgb-only");
     options.params.smoothing = args.flag("--smooth");
     options.params.toggles.torso = !args.flag("--no-torso");
     options.params.toggles.head = !args.flag("--no-head");
@@ -41,23 +46,35 @@ Result<ReenactSession> ReenactSession::open(gpu::Context& context, const Reenact
     auto rig = io::open_rig_bundle(*options.rig_dir);
     if (!rig) return rig.error();
     s.rig = std::make_unique<io::RigBundle>(std::move(*rig));
-    auto source = io::open_sequence(*options.source_dir);
-    if (!source) return source.error();
-    s.source = std::make_unique<io::Sequence>(std::move(*source));
-    const io::SequenceInfo& info = s.source->info;
-    const std::string named = "the source " + quoted(fs::path(*options.source_dir));
-    if (!info.depth || !info.depth->calibration || !info.color)
-        return make_error(named + " needs colour and calibrated depth (an RGB-only source is not supported yet)");
-    s.source_camera = info.depth->calibration->pinhole;
-    const bool registered = info.color->calibration && info.color->width == s.source_camera.width &&
-                            info.color->height == s.source_camera.height && info.depth_to_color &&
-                            *info.depth_to_color == glm::dmat4(1.0);
-    if (!registered) return make_error(named + ": its colour and depth are not one camera (register them first)");
-    if (s.source->frames.empty()) return make_error(named + " has no frames");
-    s.frame_count = std::min(s.source->frames.size(), size_t(options.frame_limit.value_or(int64_t(s.source->frames.size()))));
-    if (s.source->frames.size() > 1)
-        s.source_fps = 1e6 * double(s.source->frames.size() - 1) /
-                       double(s.source->frames.back().timestamp_us - s.source->frames.front().timestamp_us);
+    const fs::path source_path(*options.source_dir);
+    s.source_name = "the source " + quoted(source_path);
+    if (fs::is_regular_file(source_path)) {
+        // A video file: RGB-only, frames read in order.
+        s.video = std::make_unique<cv::VideoCapture>(source_path.string());
+        if (!s.video->isOpened()) return make_error(s.source_name + " is not a video OpenCV can read");
+        const int w = int(s.video->get(cv::CAP_PROP_FRAME_WIDTH)), h = int(s.video->get(cv::CAP_PROP_FRAME_HEIGHT));
+        if (w <= 0 || h <= 0) return make_error(s.source_name + ": the video has no frame size");
+        s.source_camera = assumed_webcam(w, h);
+        s.rgb_only = s.assumed_intrinsics = true;
+        const double count = s.video->get(cv::CAP_PROP_FRAME_COUNT);
+        s.frame_count = count > 0 ? size_t(count) : size_t(10'000'000);
+        s.source_fps = s.video->get(cv::CAP_PROP_FPS);
+    } else {
+        auto source = io::open_sequence(source_path);
+        if (!source) return source.error();
+        s.source = std::make_unique<io::Sequence>(std::move(*source));
+        auto chosen = choose_source_camera(s.source->info, options.rgb_only, s.source_name);
+        if (!chosen) return chosen.error();
+        s.source_camera = chosen->camera;
+        s.rgb_only = chosen->rgb_only;
+        s.assumed_intrinsics = chosen->assumed_intrinsics;
+        if (s.source->frames.empty()) return make_error(s.source_name + " has no frames");
+        s.frame_count = s.source->frames.size();
+        if (s.source->frames.size() > 1)
+            s.source_fps = 1e6 * double(s.source->frames.size() - 1) /
+                           double(s.source->frames.back().timestamp_us - s.source->frames.front().timestamp_us);
+    }
+    if (options.frame_limit) s.frame_count = std::min(s.frame_count, size_t(*options.frame_limit));
 
     auto model = load_or_convert_face_model(options.face_model_path, options.ict, command);
     if (!model) return model.error();
@@ -66,12 +83,14 @@ Result<ReenactSession> ReenactSession::open(gpu::Context& context, const Reenact
     if (!model_gpu) return model_gpu.error();
     s.model_gpu = std::make_unique<face::FaceModelGpu>(std::move(*model_gpu));
     reenact::ReenactParams params = options.params;
-    params.tracking.face.depth.depth_scale = float(info.depth->unit_m);
+    params.tracking.rgb_only = s.rgb_only;
+    if (s.source && s.source->info.depth) params.tracking.face.depth.depth_scale = float(s.source->info.depth->unit_m);
     auto reenactor = reenact::Reenactor::create(context, *s.model, *s.model_gpu, *s.rig, s.source_camera, params);
     if (!reenactor) return reenactor.error();
     s.reenactor = std::move(*reenactor);
 
     if (options.landmarks == "truth") {
+        if (!s.source) return make_error("--landmarks truth needs a sequence with ground truth, not a video");
         auto truth = facetrack::read_face_truth(*s.source, s.model->expression_count);
         if (!truth) return truth.error();
         s.truth = std::move(*truth);
@@ -85,9 +104,22 @@ Result<ReenactSession> ReenactSession::open(gpu::Context& context, const Reenact
 }
 
 Result<SourceInput> ReenactSession::read(size_t index) {
-    auto frame = io::read_frame(*source, index);
-    if (!frame) return frame.error();
-    SourceInput in{std::move(frame->color), std::move(frame->depth_raw), std::nullopt};
+    SourceInput in;
+    if (video) {
+        cv::Mat bgr;
+        if (!video->read(bgr) || bgr.empty())
+            return make_error(source_name + " ends at frame " + std::to_string(index) + " (its header promised " +
+                              std::to_string(frame_count) + ")");
+        cv::Mat rgb;
+        cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+        in.colour = Image<glm::u8vec3>(rgb.cols, rgb.rows);
+        std::memcpy(in.colour.pixels.data(), rgb.data, in.colour.pixels.size() * sizeof(glm::u8vec3));
+    } else {
+        auto frame = io::read_frame(*source, index, {.color = true, .depth = !rgb_only});
+        if (!frame) return frame.error();
+        in.colour = std::move(frame->color);
+        in.depth_mm = std::move(frame->depth_raw);
+    }
     if (landmark_tracker) {
         if (auto face = landmark_tracker->next(landmarks::to_grey(in.colour))) in.landmarks = face->points;
     } else {

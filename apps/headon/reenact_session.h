@@ -8,6 +8,7 @@
 #include <string>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "apps/headon/commands.h"
 #include "compute/facetrack/track_eval.h"
@@ -23,10 +24,11 @@ struct ReenactOptions {
     std::filesystem::path ict;
     std::string landmarks = "dlib";  // or "truth"
     std::optional<int64_t> frame_limit;
+    bool rgb_only = false;  // --rgb-only: the source's depth is not used (always so for a video)
     reenact::ReenactParams params;
 };
 
-// Reads --rig, --source, --frames, --smooth, --reference, --no-torso/--no-head/--no-expression/
+// Reads --rig, --source, --rgb-only, --frames, --smooth, --reference, --no-torso/--no-head/--no-expression/
 // --no-gaze/--no-mouth, --landmarks, --face-model, --ict. Returns 0, or the exit status (2) after a message.
 int read_reenact_options(Args& args, const char* command, ReenactOptions& options);
 
@@ -37,16 +39,22 @@ struct SourceInput {
 };
 
 struct ReenactSession {
-    // Errors name the rig, the source or the model: a source that is not RGB-D with registered
-    // colour and depth, a rig that cannot be rendered.
+    // `options.source_dir`: a sequence folder, or a video file (RGB-only, a 60° lens assumed).
+    // Errors name the rig, the source or the model: a sequence without colour, an RGB-D one whose
+    // colour and depth are not one camera, a video that cannot be opened, a rig that cannot be rendered.
     static Result<ReenactSession> open(gpu::Context& context, const ReenactOptions& options, const char* command);
-    // Source frame `index` with its landmarks. Errors name the frame's file.
+    // Source frame `index` with its landmarks (a video: the next frame; indices must follow one
+    // another). Errors name the frame's file, or the video and the frame where it ended early.
     Result<SourceInput> read(size_t index);
 
     std::unique_ptr<face::FaceModel> model;
     std::unique_ptr<face::FaceModelGpu> model_gpu;
     std::unique_ptr<io::RigBundle> rig;
-    std::unique_ptr<io::Sequence> source;
+    std::unique_ptr<io::Sequence> source;       // a sequence folder, or
+    std::unique_ptr<cv::VideoCapture> video;    // a video file
+    std::string source_name;                    // quoted, for messages
+    bool rgb_only = false;
+    bool assumed_intrinsics = false;
     std::unique_ptr<reenact::Reenactor> reenactor;
     Intrinsics source_camera;
     double source_fps = 0;  // from the timestamps; 0 for a single frame

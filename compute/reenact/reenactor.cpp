@@ -66,7 +66,8 @@ Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<
                         .head_to_camera = tracked->face.model_to_camera,
                         .expression = tracked->face.expression};
     if (tracked->torso && !tracked->torso->lost) motion.torso_from_rest = tracked->torso->camera_from_rest;
-    if (m_params.reference == TransferReference::source_aligned && motion.face_tracked && !m_transfer.referenced()) {
+    if (m_params.reference == TransferReference::source_aligned && motion.face_tracked && !m_transfer.referenced() &&
+        !depth_mm.pixels.empty()) {  // RGB-only: the torso is carried with the head
         const glm::dmat4 starts[] = {m_transfer.frontal_torso(), m_transfer.frontal_torso_on(motion.head_to_camera)};
         auto aligned = align_target_torso(m_context, m_rig, m_source_camera, depth_mm, starts);
         if (!aligned) return aligned.error();
