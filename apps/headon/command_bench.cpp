@@ -133,7 +133,7 @@ nlohmann::json run_open3d(const std::filesystem::path& sequence, int frames) {
 
 void print_bench_help() {
     std::puts(
-        "usage: headon bench [--tsdf | --synth | --capture | --render | --poisson] [options]   (docs/performance.md)\n"
+        "usage: headon bench [--tsdf | --synth | --capture | --render | --poisson | --reenact] [options]   (docs/performance.md)\n"
         "\n"
         "headon bench [--sequence DIR] [--frames N] [--no-open3d] [--json FILE]\n"
         "  per-pass GPU times of depth preprocessing and ICP odometry on real Kinect frames, against\n"
@@ -159,6 +159,8 @@ void print_bench_help() {
         "headon bench --poisson [--frames N] [--seed S] [--json FILE]\n"
         "  Poisson blend of a mouth- and an eye-sized region of 640x480, cold and warm, against OpenCV's seamlessClone\n"
         "  --frames N       3 .. 100000 (default 12; the first is not timed)\n"
+        "headon bench --reenact --rig RIGDIR --source SEQDIR [--frames N] [reenact's options]\n"
+        "  the paper's Table 1: face and body tracking, transfer, synthesis, compositing, total, FPS, latency\n"
         "headon bench --capture [--sequence DIR] [--frames N] [--queue N] [--json FILE]\n"
         "  capture → GPU upload latency, 640x480 RGB-D played at 30 Hz (docs/capture.md)\n"
         "  --frames N       timed frames, 20 .. 100000 (default 300)\n"
@@ -179,6 +181,7 @@ int run_bench(Args& args) {
     if (args.flag("--tsdf")) return run_bench_tsdf(args);  // bench_tsdf.cpp
     if (args.flag("--render")) return run_bench_render(args);  // bench_render.cpp
     if (args.flag("--poisson")) return run_bench_poisson(args);  // bench_poisson.cpp
+    if (args.flag("--reenact")) return run_bench_reenact(args);  // bench_reenact.cpp
     auto json_path = args.value("--json");
     std::filesystem::path sequence_dir =
         args.value("--sequence").value_or(std::string(HEADON_SHARED_DIR) + "/data/rgbd/7scenes_redkitchen");

@@ -168,6 +168,9 @@ int run_reenact(Args& args) {
     if (json_path)
         if (auto ok = io::write_file_atomic(*json_path, report.dump(2) + "\n"); !ok) return fail("--json: " + ok.error().reason);
     std::printf("reenacted %zu frames into %s: %s\n", totals.frames, out_path->c_str(), totals.summary().c_str());
+    if (totals.face_lost)
+        std::printf("the source's face was not found in %zu of %zu frames: the target holds its last pose there%s\n", totals.face_lost,
+                    totals.frames, totals.face_lost == totals.frames ? " (here: its reference pose throughout)" : "");
     if (picture_path && !picture.rows.empty()) std::printf("picture: %s\n", picture_path->c_str());
     if (!stopped.empty())
         return fail(stopped + " (the source ends there: " + std::to_string(totals.frames) + " frames written to " + *out_path + ")");

@@ -65,8 +65,8 @@ int run_model(Args& args);
 int run_convert(Args& args);
 int run_reconstruct(Args& args);  // TSDF reconstruction (issue 5)
 int run_synth(Args& args), run_bench_synth(Args& args);  // synthetic studio (issue 4)
-int run_bench_tsdf(Args& args), run_bench_render(Args& args);
-int run_bench_poisson(Args& args);  // Poisson blend against OpenCV (issue 12, bench_poisson.cpp)  // TSDF against Open3D (issue 5, bench_tsdf.cpp)
+int run_bench_tsdf(Args& args), run_bench_render(Args& args);  // TSDF against Open3D (issue 5), VBR against OpenCV (issue 10)
+int run_bench_poisson(Args& args);  // Poisson blend against OpenCV (issue 12, bench_poisson.cpp)
 int run_record(Args& args), run_play(Args& args), run_fakenect_dump(Args& args), run_bench_capture(Args& args);  // capture (issue 3)
 int run_landmarks(Args& args);  // 68 facial landmarks and their NME (issue 9, item 1)
 int run_fit_face(Args& args);   // landmarks lifted to the proxy, the face model fitted (issue 9, items 2–3)
@@ -82,8 +82,10 @@ int run_eval_gaze(Args& args);  // `eval gaze`: gaze and blinks against the stud
 int run_eval_torso(Args& args); // `eval torso`: the source's torso tracker against the truth (issue 11, item 2)
 int run_params(Args& args);     // the studio's ground truth → render parameters (issue 10, item 3)
 int run_track(Args& args);      // source tracking (issue 11): face pose and expression per frame
-int run_reenact(Args& args);
-int run_eval_reenact(Args& args);  // `eval reenact`: self- and cross-reenactment measured (issue 12 item 5)    // reenactment (issue 12): the rig's target does what the source does
+int run_reenact(Args& args);        // reenactment (issue 12): the rig's target does what the source does
+int run_eval_reenact(Args& args);   // `eval reenact`: self- and cross-reenactment measured (issue 12, item 5)
+int run_bench_reenact(Args& args);  // the paper's Table 1 (issue 12, item 3, bench_reenact.cpp)
+int run_demo(Args& args);           // the README's main job: calibrate, reenact, write the videos (issue 12, item 6)
 void print_capture_devices();
 
 }  // namespace headon::cli

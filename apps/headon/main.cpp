@@ -38,7 +38,8 @@ void print_usage() {
         "  eval reenact --rig RIGDIR --source SEQDIR [--groundtruth SEQDIR]   the reenactment: self l2, output re-tracked\n"
         "  params --groundtruth SEQDIR --rig RIGDIR --out FILE.jsonl   the studio's truth as render parameters\n"
         "  track --sequence DIR [--out FILE.jsonl] [--groundtruth]   source tracking (see `headon track --help`)\n"
-        "  reenact --rig RIGDIR --source DIR --out OUT.mp4 [--side-by-side] [--picture PNG]   the target does what the source does\n"
+        "  reenact --rig RIGDIR --source DIR|VIDEO --out OUT.mp4 [--side-by-side] [--picture PNG]   the target does what the source does\n"
+        "  demo [--out DIR]      the whole reenactment from scratch: a target calibrated, driven by a source and a real video\n"
         "\n"
         "common options: --device INDEX|NAME (or HEADON_DEVICE), --validation (or HEADON_VALIDATION=1)");
 }
@@ -75,6 +76,7 @@ int main(int argc, char** argv) {
     if (command == "params") return headon::cli::run_params(args);
     if (command == "track") return headon::cli::run_track(args);
     if (command == "reenact") return headon::cli::run_reenact(args);
+    if (command == "demo") return headon::cli::run_demo(args);
     std::fprintf(stderr, "headon: unknown command '%s'\n", command.c_str());
     print_usage();
     return 2;

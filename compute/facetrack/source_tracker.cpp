@@ -1,5 +1,7 @@
 #include "compute/facetrack/source_tracker.h"
 
+#include <chrono>
+
 #include "compute/facetrack/track_eval.h"
 
 namespace headon::facetrack {
@@ -38,17 +40,24 @@ Result<SourceFrame> SourceTracker::track(const Image<glm::u8vec3>& colour, const
     if (!face) return face.error();
     out.face = std::move(*face);
 
+    auto stage_start = std::chrono::steady_clock::now();
+    auto ms_since = [](std::chrono::steady_clock::time_point t) {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+    };
     if (m_rgb_only) {
         out.torso_problem = "RGB-only: no depth, so no torso proxy and no torso ICP";
     } else if (auto problem = track_torso(depth_mm, points, out); !problem) {
         return problem.error();
     }
+    out.torso_ms = ms_since(stage_start);
 
+    stage_start = std::chrono::steady_clock::now();
     if (points && out.face.tracked) {
         auto g = m_gaze->estimate(colour, *points, out.face.model_to_camera, m_camera);
         if (!g) return g.error();
         out.gaze = *g;
     }
+    out.gaze_ms = ms_since(stage_start);
     return out;
 }
 

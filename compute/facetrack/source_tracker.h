@@ -28,6 +28,7 @@ struct SourceFrame {
     std::optional<body::TorsoStep> torso;  // tracked frames; nullopt while building or without a neck line
     std::optional<gaze::GazeEstimate> gaze;  // where the face was tracked and landmarks were found
     std::string torso_problem;             // why the torso has no pose this frame
+    double torso_ms = 0, gaze_ms = 0;      // wall time of the two stages (the face's is face.wall_ms)
 };
 
 class SourceTracker {

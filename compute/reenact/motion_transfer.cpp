@@ -116,10 +116,20 @@ TransferredPose MotionTransfer::next(const SourceMotion& source) {
 
     const glm::dmat4 torso_delta = m_toggles.torso ? m_last_torso_delta : glm::dmat4(1.0);
     out.torso_motion = part_motion(torso_delta, m_reference_torso, m_skeleton.rest_positions[size_t(io::JointId::torso)]);
-    if (m_toggles.head)
-        out.head_motion = part_motion(m_last_head_delta, m_reference_head, m_skeleton.rest_positions[size_t(io::JointId::head)]);
-    else  // the head keeps its reference placement relative to the torso
-        out.head_motion = out.torso_motion * glm::inverse(m_reference_torso) * m_reference_head;
+    // The head carried by the torso, then turned as the source's head turns and moved by what the
+    // source's head moved beyond its torso's motion (so a torso's error moves the head with it and
+    // the chain can still reach it).
+    const glm::dmat4 carried = out.torso_motion * glm::inverse(m_reference_torso) * m_reference_head;
+    if (m_toggles.head) {
+        const glm::dvec3 joint = m_skeleton.rest_positions[size_t(io::JointId::head)];
+        const glm::dvec3 target_pivot = apply(m_reference_head, joint), carried_pivot = apply(carried, joint);
+        const glm::dvec3 source_pivot = apply(m_source_place, joint);
+        const glm::dvec3 beyond_torso = apply(m_last_head_delta, source_pivot) - apply(torso_delta, source_pivot);
+        out.head_motion = translation(carried_pivot + beyond_torso) * rotation_of(m_last_head_delta) * translation(-target_pivot) *
+                          m_reference_head;
+    } else {  // the head keeps its reference placement relative to the torso
+        out.head_motion = carried;
+    }
     glm::dmat4 goal = out.head_motion;
     body::PoseFit fitted = body::fit_pose(m_skeleton, out.torso_motion, goal);
     if (m_face_rest.size() >= 3) {

@@ -11,7 +11,11 @@
 //   M(f) = T(c_t + ΔX c_s − c_s) · R(ΔX) · T(−c_t) · P
 // c_s = H(s) F⁻¹ j: the rig joint j, placed on the source by the face (F: rig.json
 // stages.face_fit.model_to_proxy, the target's face model in proxy space). So the target turns as
-// the source turns, about its own neck and torso, wherever each stands in its own video.
+// the source turns, about its own neck and torso, wherever each stands in its own video. The head
+// is first carried by the torso's motion (M_torso P_torso⁻¹ P_head) and then moved only by what the
+// source's head moved beyond its torso, ΔH c_s − ΔT c_s: the torso tracker errs by a few degrees
+// about the camera (centimetres at the torso), and a head placed by ΔH alone then lay out of the
+// chain's reach (actor 4 driven by 6: 58 mm when the torso's ICP took over at frame 20).
 //
 // The face follows the head motion, not only the head joint: linear blend skinning gives the face's
 // vertices near the jaw and the neck's feathered band part of the neck's motion, so with the head

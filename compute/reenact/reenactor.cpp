@@ -58,6 +58,9 @@ Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<
     if (!tracked) return tracked.error();
     frame.times.tracking_ms = ms_since(start);
     frame.times.tracking_face_gpu_ms = tracked->face.gpu_ms;
+    frame.times.face_ms = tracked->face.wall_ms;
+    frame.times.body_ms = tracked->torso_ms;
+    frame.times.gaze_ms = tracked->gaze_ms;
     frame.face_tracked = tracked->face.tracked;
     frame.lost_reason = tracked->face.lost_reason;
 
@@ -145,6 +148,7 @@ Result<ReenactedFrame> Reenactor::render(Pending pending) {
     frame.depth_mm = std::move(rendered->depth_mm);
     frame.synthesis_profile = rendered->profile;
     frame.times.synthesis_gpu_ms = rendered->profile.total_ms();
+    frame.times.compositing_gpu_ms = rendered->profile.stage_ms("reenact.");
     frame.times.synthesis_ms = ms_since(start);
     return std::move(frame);
 }

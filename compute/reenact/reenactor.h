@@ -31,10 +31,15 @@ struct ReenactParams {
 };
 
 // Per stage, milliseconds: wall time on the CPU's clock around the stage, and the GPU's timestamps.
+// The paper's Table 1 stages: face tracking (with gaze), body tracking, transfer, synthesis (the
+// deformation and video-based rendering) and compositing (the mouth insertion); the last two share
+// the renderer's graph, so they are split by its passes' GPU times.
 struct StageTimes {
-    double tracking_ms = 0, tracking_face_gpu_ms = 0;
+    double tracking_ms = 0, tracking_face_gpu_ms = 0;  // all of the source tracker; the face's GPU time
+    double face_ms = 0, body_ms = 0, gaze_ms = 0;      // its stages' wall times
     double transfer_ms = 0;
-    double synthesis_ms = 0, synthesis_gpu_ms = 0;
+    double synthesis_ms = 0, synthesis_gpu_ms = 0;     // the renderer's graph, wall and GPU (compositing included)
+    double compositing_gpu_ms = 0;                     // its reenact.* passes
     double total_ms() const { return tracking_ms + transfer_ms + synthesis_ms; }
 };
 
