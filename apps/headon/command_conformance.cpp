@@ -31,6 +31,7 @@
 #include "compute/vbr/field_extension_conformance.h"
 #include "compute/gaze/gaze_conformance.h"
 #include "compute/poisson/poisson_conformance.h"
+#include "compute/reenact/eye_conformance.h"
 #include "compute/reenact/reenact_conformance.h"
 #include "engine/io/atomic_file.h"
 
@@ -93,6 +94,7 @@ int run_conformance(Args& args) {
     add(gaze::check_gaze_kernels(*gpu, pool));    // procedural eye images: needs no data
     add(poisson::check_poisson_kernels(*gpu, pool));  // seeded mouth/eye scenes: needs no data
     add(reenact::check_reenact_kernels(*gpu, pool));  // procedural mouths: needs no data
+    add(reenact::check_eye_warp(*gpu, pool));         // procedural eye textures and poses: needs no data
 
     int failed = 0;
     std::printf("%-48s %12s %12s %12s %-10s %s\n", "check", "max_err", "rms_err", "tolerance", "unit", "result");

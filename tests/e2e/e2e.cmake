@@ -42,11 +42,11 @@ headon_e2e(model_convert
   JSON ${E2E_OUT}/face_model.json CHECKS "max_error_m<=0.00005;file_bytes>=1000000")
 set_tests_properties(e2e.model_convert PROPERTIES FIXTURES_SETUP face_model)
 
-# Every kernel against its CPU reference, as a user runs it: all of the 112 checks ran (a stage
+# Every kernel against its CPU reference, as a user runs it: all of the 113 checks ran (a stage
 # whose checks silently stop running must fail too; docs/accuracy.md states the count) and passed.
 headon_e2e(conformance
   COMMAND ${HEADON_TOOL} conformance --face-model ${E2E_OUT}/face_model.glb --json ${E2E_OUT}/conformance.json
-  JSON ${E2E_OUT}/conformance.json CHECKS "checks[]==112;failed<=0;validation_messages<=0")
+  JSON ${E2E_OUT}/conformance.json CHECKS "checks[]==113;failed<=0;validation_messages<=0")
 set_tests_properties(e2e.conformance PROPERTIES FIXTURES_REQUIRED face_model)
 
 # 7-Scenes redkitchen frames 0–99. Thresholds: the figures measured on lavapipe (docs/accuracy.md),
