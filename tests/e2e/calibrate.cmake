@@ -60,3 +60,14 @@ add_test(NAME e2e.calibrate_nothing_left_behind
          COMMAND ${CMAKE_COMMAND} -DDIR=${CALIB_OUT} -P ${CMAKE_CURRENT_SOURCE_DIR}/e2e/eyes_nothing_left.cmake)
 set_tests_properties(e2e.calibrate_nothing_left_behind PROPERTIES DEPENDS
   "e2e.calibrate_missing_background;e2e.calibrate_other_camera;e2e.calibrate_other_person;e2e.calibrate_truncated_frame;e2e.calibrate_no_actor")
+
+# The eye insertion on this real rig (compute/reenact/eye_insertion.h): its textures warped at
+# calibration poses crop back to themselves, and two classes go into a frame rendered at the
+# frontal keyframe (tests/gpu/test_eye_insertion.cpp; without HEADON_TEST_RIG those two skip, so a
+# skip here is a failure).
+if(TARGET headon_gpu_tests)
+  add_test(NAME e2e.eye_insertion_rig
+           COMMAND $<TARGET_FILE:headon_gpu_tests> "--gtest_filter=EyeInsertionGpu.RigTextures*:EyeInsertionGpu.InsertsTwoClasses*")
+  set_tests_properties(e2e.eye_insertion_rig PROPERTIES FIXTURES_REQUIRED calibrated_rig
+                       ENVIRONMENT "HEADON_VALIDATION=1;HEADON_TEST_RIG=${CALIB_OUT}/rig" FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endif()

@@ -2,7 +2,7 @@
 // reference for three seeds (what `headon conformance` runs for seed 1); a warp whose answer is
 // known without the reference (a crop plane carried fronto-parallel at one crop pixel per output
 // pixel reads back the texture itself); and, on a real rig (HEADON_TEST_RIG: the e2e test
-// gpu.eye_insertion_rig passes the calibrated e2e rig), the rig's textures warped at a calibration
+// e2e.eye_insertion_rig passes the calibrated e2e rig), the rig's textures warped at a calibration
 // frame's pose and cropped back by compute/eyes' own crop_eyes (the class's texture again), and the
 // whole insertion into a rendered frame. With HEADON_EYES_PICTURE_DIR set, that test also writes
 // the rendered frame with two classes inserted (eyes_class_A_B.png) for a person to look at.
@@ -147,7 +147,7 @@ double rms_levels(const Image<glm::vec3>& crop, const std::vector<uint32_t>& wor
 }  // namespace
 
 TEST_F(EyeInsertionGpu, RigTexturesWarpedAtACalibrationPoseCropBackToThemselves) {
-    if (!test_rig()) GTEST_SKIP() << "HEADON_TEST_RIG is not set (the e2e test gpu.eye_insertion_rig sets it to the calibrated e2e rig)";
+    if (!test_rig()) GTEST_SKIP() << "HEADON_TEST_RIG is not set (the e2e test e2e.eye_insertion_rig sets it to the calibrated e2e rig)";
     auto rig = io::open_rig_bundle(test_rig());
     ASSERT_TRUE(rig) << rig.error().reason;
     auto insertion = EyeInsertion::create(gpu_context(), *rig);
@@ -186,7 +186,7 @@ TEST_F(EyeInsertionGpu, RigTexturesWarpedAtACalibrationPoseCropBackToThemselves)
 }
 
 TEST_F(EyeInsertionGpu, InsertsTwoClassesIntoARenderedFrame) {
-    if (!test_rig()) GTEST_SKIP() << "HEADON_TEST_RIG is not set (the e2e test gpu.eye_insertion_rig sets it to the calibrated e2e rig)";
+    if (!test_rig()) GTEST_SKIP() << "HEADON_TEST_RIG is not set (the e2e test e2e.eye_insertion_rig sets it to the calibrated e2e rig)";
     std::string why;
     const auto* model_files = headon::test::converted_face_model(&why);
     if (!model_files) GTEST_SKIP() << "no face model: " << why;
