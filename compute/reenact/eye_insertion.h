@@ -18,6 +18,7 @@
 // `transition_frames` frames (weights 1/N, 2/N, …, 1) from the texture shown before. The paper
 // blends the current and preceding frame's textures; over N frames rather than one because a single
 // frame's 50/50 blend still jumps by half the change, which the eye sees at 30 Hz.
+#include <algorithm>
 #include <memory>
 #include <optional>
 #include <string>

@@ -123,7 +123,8 @@ EyeWarpImages add_eye_warp(FrameGraph& graph, BufferHandle textures, const EyeWa
         [&](PassBuilder& b, Warp& d) {
             d.geometry = b.read(geometry_buffer);
             d.textures = b.read(textures);
-            // The Poisson solve reads the window only, and the pass writes all of it: no clear.
+            // The Poisson solve uses values of the window only (its setup reads the ring around it for
+            // fixed pixels, whose results it drops), and the pass writes all of it: no clear.
             d.words = b.write(b.create_buffer({.size = pixels * 4, .name = "reenact.eye_warped"}));
             d.mask = b.write(b.create_buffer({.size = pixels * 4, .name = "reenact.eye_mask"}));
         },

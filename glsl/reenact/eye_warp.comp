@@ -4,9 +4,11 @@
 // crop, where the current and the previous class texture are read bilinearly and blended; the
 // Poisson mask comes from the two lid polygons: 1 (copied) inside the core, 0.5 (mixed) in the
 // band around it, 0 outside, and 0 wherever the ray misses the crop rectangle.
-// One invocation per window pixel; every one writes its word and mask (the solve reads the window
-// only), so no clear pass precedes it. Buffer reads are what lavapipe pays for (design.md §6): the
-// 8 texel reads are the only per-pixel buffer traffic besides the geometry, which is uniform.
+// One invocation per window pixel; every one writes its word and mask. The solve uses values of
+// the window only (its setup reads the ring around it for fixed pixels, whose results it drops),
+// so no clear pass precedes this one. Buffer reads are what lavapipe pays for (design.md §6): per
+// pixel 8 texel reads, and the geometry (the same for every invocation: the homography, then up to
+// 4 × 6 polygon edges, only for pixels inside the crop).
 #include "reenact/eye_warp_interface.h"
 
 layout(local_size_x = 8, local_size_y = 8) in;

@@ -64,10 +64,11 @@ set_tests_properties(e2e.calibrate_nothing_left_behind PROPERTIES DEPENDS
 # The eye insertion on this real rig (compute/reenact/eye_insertion.h): its textures warped at
 # calibration poses crop back to themselves, and two classes go into a frame rendered at the
 # frontal keyframe (tests/gpu/test_eye_insertion.cpp; without HEADON_TEST_RIG those two skip, so a
-# skip here is a failure).
+# skip here is a failure, and both must have run and passed).
 if(TARGET headon_gpu_tests)
   add_test(NAME e2e.eye_insertion_rig
            COMMAND $<TARGET_FILE:headon_gpu_tests> "--gtest_filter=EyeInsertionGpu.RigTextures*:EyeInsertionGpu.InsertsTwoClasses*")
   set_tests_properties(e2e.eye_insertion_rig PROPERTIES FIXTURES_REQUIRED calibrated_rig
-                       ENVIRONMENT "HEADON_VALIDATION=1;HEADON_TEST_RIG=${CALIB_OUT}/rig" FAIL_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+                       ENVIRONMENT "HEADON_VALIDATION=1;HEADON_TEST_RIG=${CALIB_OUT}/rig" PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 2 tests"
+                       FAIL_REGULAR_EXPRESSION "\\[  (SKIPPED|FAILED) \\]")
 endif()
