@@ -9,12 +9,17 @@
 //
 // The region (the Poisson mask) is the two eyes' lid polygons (iBUG 36–41, 42–47, the target's
 // face model at the rendered pose projected into the output), each enlarged about its centre:
-//   core (mask 1, source gradients: copied) = enlarged by `core_enlarge`: the iris and sclera come
+//   core (mask 1, source gradients: copied) = enlarged by `core_enlarge`: the iris, sclera and lids come
 //     from the texture alone; mixed gradients there would keep the target's own iris edges, which
 //     are stronger than a looked-away texture's sclera, and show two irises;
 //   band (mask 0.5, mixed gradients) = out to `band_enlarge`: the region's edge falls on the lids
 //     and the skin around them, where mixed gradients keep whichever edges are stronger, so a
 //     small misplacement of the crop against the rendered lids leaves no seam.
+// The core is generous (1.5×) because the polygons come from the face fit and the texture from the
+// eye calibration's plane, which disagree by ~2.5 px on the studio's rigs (docs/accuracy.md, "Eye
+// insertion"): with a core of 1.15× and a band to 1.6×, the rendered target's open eye, lying
+// partly in the band, kept its strong sclera edges there through the closed-eyes texture (a grey
+// patch where the lids should be); at 1.5× / 2.0× it is gone.
 // A closed or nearly closed lid polygon (the model's eyes shut, or a blink) would make no region;
 // the closed-eyes texture must still go in, so each polygon's upper and lower lid points are first
 // pushed apart to at least `min_open` of the eye's width (a normal open eye is ~0.3–0.35).
@@ -38,8 +43,8 @@
 namespace headon::reenact {
 
 struct EyeWarpParams {
-    double core_enlarge = 1.15;  // the copied core about each lid polygon's centre
-    double band_enlarge = 1.6;   // the mixed band's outer edge: the lids and some skin
+    double core_enlarge = 1.5;  // the copied core about each lid polygon's centre
+    double band_enlarge = 2.0;  // the mixed band's outer edge: the lids and some skin
     double min_open = 0.3;       // each polygon opened to at least this × the eye's width
 };
 

@@ -5,7 +5,7 @@
 // e2e.eye_insertion_rig passes the calibrated e2e rig), the rig's textures warped at a calibration
 // frame's pose and cropped back by compute/eyes' own crop_eyes (the class's texture again), and the
 // whole insertion into a rendered frame. With HEADON_EYES_PICTURE_DIR set, that test also writes
-// the rendered frame with two classes inserted (eyes_class_A_B.png) for a person to look at.
+// the rendered frame, two classes and the closed eyes inserted (eyes_class_A_B.png) for a person to look at.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -232,15 +232,15 @@ TEST_F(EyeInsertionGpu, InsertsTwoClassesIntoARenderedFrame) {
     std::vector<uint32_t> frame_words;
     pack_rgba_words(rendered->colour, frame_words);
 
-    // Class A, then B (a fade of 2 frames: B at 1/2, then whole), then the closed eyes.
+    // Class A, then B (a fade of 2 frames: B at 1/2, then whole), then the closed eyes (half, whole).
     const int a = 2, b = 12;
-    const int classes[4] = {a, b, b, -1};
+    const int classes[5] = {a, b, b, -1, -1};
     std::vector<std::vector<uint32_t>> outputs;
     std::vector<graph::Profile> profiles;
-    for (int step = 0; step < 4; ++step) {
+    for (int step = 0; step < 5; ++step) {
         graph::FrameGraph graph(&gpu_context(), &pool);
         const graph::BufferHandle in = gpu_run::upload(graph, "frame", frame_words);
-        const graph::BufferHandle out = (*insertion)->add(graph, in, colour_from_head, classes[step], step == 3, lids);
+        const graph::BufferHandle out = (*insertion)->add(graph, in, colour_from_head, classes[step], step >= 3, lids);
         std::vector<uint32_t> result;
         gpu_run::read_into(graph, "inserted", out, result);
         ASSERT_TRUE(graph.compile());
@@ -256,6 +256,7 @@ TEST_F(EyeInsertionGpu, InsertsTwoClassesIntoARenderedFrame) {
         outputs.push_back(std::move(result));
     }
     EXPECT_EQ((*insertion)->last_blend()->current, (*insertion)->textures().closed_class);
+    EXPECT_DOUBLE_EQ((*insertion)->last_blend()->weight, 1.0);
     const poisson::PoissonWindow window = (*insertion)->last_setup()->window;
     // Outside the window the frame is the rendered one, bit for bit; inside, A and B differ.
     size_t changed = 0, a_vs_b = 0, outside_changed = 0;
@@ -287,13 +288,13 @@ TEST_F(EyeInsertionGpu, InsertsTwoClassesIntoARenderedFrame) {
 
     if (const char* dir = std::getenv("HEADON_EYES_PICTURE_DIR")) {
         const int w = rig->colour.width, h = rig->colour.height;
-        Image<glm::u8vec3> sheet(3 * w, h);
-        const std::vector<uint32_t>* panels[3] = {&frame_words, &outputs[0], &outputs[2]};
-        for (int p = 0; p < 3; ++p)
+        Image<glm::u8vec3> sheet(4 * w, h);
+        const std::vector<uint32_t>* panels[4] = {&frame_words, &outputs[0], &outputs[2], &outputs[4]};
+        for (int p = 0; p < 4; ++p)
             for (int y = 0; y < h; ++y)
                 for (int x = 0; x < w; ++x) sheet.at(p * w + x, y) = unpack_rgb((*panels[p])[size_t(y) * w + x]);
         const std::filesystem::path file = std::filesystem::path(dir) / ("eyes_class_" + std::to_string(a) + "_" + std::to_string(b) + ".png");
         ASSERT_TRUE(io::write_png_rgb(file, sheet));
-        std::printf("wrote %s (rendered | class %d | class %d)\n", file.c_str(), a, b);
+        std::printf("wrote %s (rendered | class %d | class %d | closed)\n", file.c_str(), a, b);
     }
 }

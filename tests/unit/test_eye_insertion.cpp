@@ -60,7 +60,9 @@ std::vector<uint32_t> two_textures() {
 
 TEST(EyeWarpReference, FrontoParallelCropReproducesTheTexture) {
     const glm::dmat4 motion = head_motion();
-    auto setup = eye_warp_setup(crop_in_head(motion), kCamera, motion, eye_landmarks(8), 2);
+    // Factors stated here (not the defaults), so the region's size below is this test's own.
+    const EyeWarpParams params{.core_enlarge = 1.15, .band_enlarge = 1.6, .min_open = 0.3};
+    auto setup = eye_warp_setup(crop_in_head(motion), kCamera, motion, eye_landmarks(8), 2, params);
     ASSERT_TRUE(setup.has_value());
     setup->class_current = setup->class_previous = 1;
     const std::vector<uint32_t> textures = two_textures();
