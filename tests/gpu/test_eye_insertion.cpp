@@ -275,6 +275,42 @@ TEST_F(EyeInsertionGpu, InsertsTwoClassesIntoARenderedFrame) {
         }
     std::printf("window %u×%u at (%u, %u): %zu pixels changed by class %d, %zu differ by > 20 levels between classes %d and %d\n",
                 window.width, window.height, window.x, window.y, changed, a, a_vs_b, a, b);
+    // The closed eyes, inside the copied core: the result's gradients are the warped closed texture's
+    // (source guidance, paper §6.2), which the rendered open eyes' are not. The double reference
+    // gives the warped texture; only pairs whose two pixels lie in the core and off its edge count.
+    {
+        const EyeWarpSetup& setup = *(*insertion)->last_setup();
+        std::vector<uint32_t> warped;
+        std::vector<float> mask;
+        reference::eye_warp((*insertion)->textures().words, setup, warped, mask);
+        const int w = rig->colour.width;
+        auto core = [&](int x, int y) {
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (mask[size_t(y + dy) * w + size_t(x + dx)] < 1.0f) return false;
+            return true;
+        };
+        double inserted = 0, rendered = 0;
+        size_t pairs = 0;
+        for (uint32_t y = window.y + 1; y + 1 < window.y + window.height; ++y)
+            for (uint32_t x = window.x + 1; x + 2 < window.x + window.width; ++x) {
+                if (!core(int(x), int(y)) || !core(int(x) + 1, int(y))) continue;
+                const size_t p = size_t(y) * w + x, q = p + 1;
+                const glm::dvec3 source = glm::dvec3(unpack_rgb(warped[p])) - glm::dvec3(unpack_rgb(warped[q]));
+                const glm::dvec3 out = glm::dvec3(unpack_rgb(outputs[4][p])) - glm::dvec3(unpack_rgb(outputs[4][q]));
+                const glm::dvec3 before = glm::dvec3(unpack_rgb(frame_words[p])) - glm::dvec3(unpack_rgb(frame_words[q]));
+                inserted += glm::length(out - source), rendered += glm::length(before - source), ++pairs;
+            }
+        inserted /= double(std::max<size_t>(pairs, 1)), rendered /= double(std::max<size_t>(pairs, 1));
+        std::printf("closed eyes, %zu core pairs: mean |grad - texture grad| %.2f levels inserted, %.2f rendered\n", pairs,
+                    inserted, rendered);
+        EXPECT_GT(pairs, 50u);
+        // Not 0: the result is the texture plus a harmonic correction that fits it to the frame
+        // around the region, whose gradient is the boundary mismatch spread over the region (and
+        // 8-bit rounding). Measured 1.4–2.8 levels against 41–53 for the rendered eyes on rig1–3
+        // of /work/data and a fresh actor-4 rig: the bar is a fifth of the rendered eyes'.
+        EXPECT_LT(inserted, 0.2 * rendered);
+    }
     EXPECT_EQ(outside_changed, 0u);
     EXPECT_GT(changed, 100u);
     EXPECT_GT(a_vs_b, 20u);  // the irises moved
