@@ -136,6 +136,7 @@ nlohmann::ordered_json reenact_line(const reenact::ReenactedFrame& frame) {
     r["head_residual_mm"] = 1000.0 * frame.transfer.head_residual_m;
     r["face_turn_error_deg"] = frame.transfer.face_turn_error_deg;
     r["mouth_inserted"] = frame.mouth_inserted;
+    r["eyes_inserted"] = frame.eyes_inserted;
     r["tracking_ms"] = frame.times.tracking_ms;
     r["transfer_ms"] = frame.times.transfer_ms;
     r["synthesis_ms"] = frame.times.synthesis_ms;

@@ -37,10 +37,18 @@ Result<std::unique_ptr<Reenactor>> Reenactor::create(gpu::Context& context, cons
     auto renderer = vbr::Renderer::create(context, r->m_rig);
     if (!renderer) return renderer.error();
     r->m_renderer = std::move(*renderer);
-    if (params.mouth) {
+    const bool eyes = params.gaze && !rig.eyes_dir.empty();
+    if (params.mouth || eyes) {
         auto face = TargetFace::create(model, r->m_rig);
         if (!face) return face.error();
         r->m_target_face = std::move(*face);
+    }
+    if (eyes) {
+        auto inserted = EyeInsertion::create(context, r->m_rig, params.eye_insertion);
+        if (!inserted) return inserted.error();
+        r->m_eyes = std::move(*inserted);
+    }
+    if (params.mouth) {
         auto mouth = MouthInsertion::create(context, uint32_t(rig.colour.width), uint32_t(rig.colour.height), params.mouth_insertion);
         if (!mouth) return mouth.error();
         r->m_mouth = std::move(*mouth);
@@ -126,20 +134,30 @@ Result<ReenactedFrame> Reenactor::render(Pending pending) {
     const auto start = std::chrono::steady_clock::now();
     vbr::FramePasses post;
     if (m_mouth && !pending.source_lips) m_mouth->skip();
-    if (m_mouth && pending.source_lips) {
-        const landmarks::LandmarkPoints target =
-            m_target_face->landmarks(m_transfer.skinned_face_motion(frame.params.pose), frame.params.pose.expression);
-        LipPolygon target_lips;
-        for (size_t k = 0; k < target_lips.size(); ++k) target_lips[k] = target[60 + k];
-        post = [&](graph::FrameGraph& graph, graph::BufferHandle frame_words) {
-            std::vector<uint32_t> source_words;
-            pack_rgba_words(pending.source, source_words);
-            const graph::BufferHandle source = graph.upload_new_buffer("reenact.source_words", source_words.data(),
-                                                                       source_words.size() * sizeof(uint32_t));
-            const graph::BufferHandle out = m_mouth->add(graph, frame_words, source, uint32_t(pending.source.width),
-                                                         uint32_t(pending.source.height), target_lips, *pending.source_lips);
-            frame.mouth_inserted = out != frame_words;
-            return out;
+    if (m_target_face && (m_eyes || (m_mouth && pending.source_lips))) {
+        // The face where the renderer draws it: its skinned vertices' motion, not the head joint's.
+        const glm::dmat4 face_motion = m_transfer.skinned_face_motion(frame.params.pose);
+        const landmarks::LandmarkPoints target = m_target_face->landmarks(face_motion, frame.params.pose.expression);
+        post = [&, face_motion, target](graph::FrameGraph& graph, graph::BufferHandle frame_words) {
+            if (m_mouth && pending.source_lips) {
+                LipPolygon target_lips;
+                for (size_t k = 0; k < target_lips.size(); ++k) target_lips[k] = target[60 + k];
+                std::vector<uint32_t> source_words;
+                pack_rgba_words(pending.source, source_words);
+                const graph::BufferHandle source = graph.upload_new_buffer("reenact.source_words", source_words.data(),
+                                                                           source_words.size() * sizeof(uint32_t));
+                const graph::BufferHandle out = m_mouth->add(graph, frame_words, source, uint32_t(pending.source.width),
+                                                             uint32_t(pending.source.height), target_lips, *pending.source_lips);
+                frame.mouth_inserted = out != frame_words;
+                frame_words = out;
+            }
+            if (m_eyes) {
+                const graph::BufferHandle out = m_eyes->add(graph, frame_words, m_rig.depth_to_colour * face_motion,
+                                                            frame.params.gaze_class, frame.params.eyes_closed, target);
+                frame.eyes_inserted = out != frame_words;
+                frame_words = out;
+            }
+            return frame_words;
         };
     }
     auto rendered = m_renderer->render(m_pool, frame.params.pose, vbr::RenderMode::video, false, m_params.output_depth, post);

@@ -2,8 +2,9 @@
 // The reenactment of one source frame (issue 12, paper §6): the source tracked
 // (compute/facetrack/source_tracker.h), its motion transferred onto the target rig
 // (motion_transfer.h, optionally smoothed at one frame of latency: pose_smoothing.h), the target
-// re-rendered by video-based rendering (compute/vbr/renderer.h), and the source's mouth interior
-// inserted by Poisson blending (mouth_insertion.h) in the renderer's graph.
+// re-rendered by video-based rendering (compute/vbr/renderer.h), and in the renderer's graph the
+// source's mouth interior (mouth_insertion.h) and the gaze class's eye texture (eye_insertion.h)
+// inserted by Poisson blending.
 //
 // Not yet one frame graph: the tracker's stages and the renderer each submit their own, so the
 // stages' times below are measured per stage (GPU timestamps of each graph, and wall time).
@@ -11,6 +12,7 @@
 #include <optional>
 
 #include "compute/facetrack/source_tracker.h"
+#include "compute/reenact/eye_insertion.h"
 #include "compute/reenact/motion_transfer.h"
 #include "compute/reenact/mouth_insertion.h"
 #include "compute/reenact/pose_smoothing.h"
@@ -25,6 +27,7 @@ struct ReenactParams {
     bool gaze = true;        // the rig's gaze class (or closed eyes) from the tracked gaze
     bool mouth = true;       // the source's mouth interior inserted (mouth_insertion.h)
     MouthInsertionParams mouth_insertion;
+    EyeInsertionParams eye_insertion;  // with gaze on and a rig with eye classes
     bool smoothing = false;  // pose_smoothing.h: one frame of latency
     bool output_depth = false;  // ReenactedFrame::depth_mm (evaluation: re-tracking the output)
     facetrack::SourceTrackerParams tracking;
@@ -49,6 +52,7 @@ struct ReenactedFrame {
     TransferredPose transfer;
     bool face_tracked = false;
     bool mouth_inserted = false;       // the target's mouth was open and the source's lips were found
+    bool eyes_inserted = false;        // a gaze class's (or the closed) eye texture was blended in
     std::string lost_reason;
     Image<glm::u8vec3> colour;         // the target, the rig's colour camera's size
     Image<uint16_t> depth_mm;          // with output_depth: the deformed proxy's depth there
@@ -96,6 +100,7 @@ private:
     std::deque<Pending> m_pending;  // with smoothing: tracked and transferred, not yet rendered
     std::optional<TargetFace> m_target_face;
     std::optional<MouthInsertion> m_mouth;
+    std::unique_ptr<EyeInsertion> m_eyes;
 };
 
 }  // namespace headon::reenact

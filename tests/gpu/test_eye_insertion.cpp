@@ -218,7 +218,8 @@ TEST_F(EyeInsertionGpu, InsertsTwoClassesIntoARenderedFrame) {
     ASSERT_TRUE(rendered) << rendered.error().reason;
     const glm::dmat4 colour_from_head =
         rig->depth_to_colour * body::reference::joint_transforms(rig->mesh.skeleton, pose)[size_t(io::JointId::head)];
-    const landmarks::LandmarkPoints lids = target->landmarks(pose);
+    // No joint rotation: the face, like every part, moves by the root.
+    const landmarks::LandmarkPoints lids = target->landmarks(pose.root, pose.expression);
     // How far the face fit's eyes (the landmarks' polygon centres) lie from the eye crop's own eye
     // centres, both in the output: what the mixed band has to hide (printed, a property of the rig).
     for (int e = 0; e < 2; ++e) {
