@@ -14,6 +14,8 @@
 #include "apps/headon/gpu_setup.h"
 #include "apps/headon/progress.h"
 #include "apps/headon/source_camera.h"
+#include "compute/face/blendshape_reference.h"
+#include "compute/facefit/face_fit_picture.h"
 #include "compute/facetrack/source_tracker.h"
 #include "compute/facetrack/track_eval.h"
 #include "compute/landmarks/dlib_landmarks.h"
@@ -21,6 +23,7 @@
 #include "compute/reenact/motion_transfer.h"
 #include "compute/vbr/render_params.h"
 #include "engine/io/atomic_file.h"
+#include "engine/io/frame_sink.h"
 #include "engine/io/rig_bundle.h"
 #include "engine/io/sequence.h"
 #include "engine/util/quoted.h"
@@ -52,6 +55,8 @@ void print_track_help() {
         "  --groundtruth         evaluate against the sequence's ground truth (synthetic studio)\n"
         "  --json FILE           the figures as JSON (landmark_px_detector_mean and jitter_px_still:\n"
         "                        the model's 68 landmarks against the detector's, without ground truth too)\n"
+        "  --overlay OUT.mp4|DIR the tracked face model shaded over the input, the landmarks found (green) and\n"
+        "                        the model's (red); a lost frame as it is, an unreadable one black\n"
         "  --face-model FILE     the converted face model (else --ict TARBALL is converted, ~20 s)");
 }
 
@@ -93,6 +98,7 @@ int run_track(Args& args) {
     }
     auto sequence_dir = args.value("--sequence");
     auto out_path = args.value("--out");
+    auto overlay_path = args.value("--overlay");
     auto rig_dir = args.value("--rig");
     auto json_path = args.value("--json");
     auto face_model_path = args.value("--face-model");
@@ -182,6 +188,14 @@ int run_track(Args& args) {
     Progress progress("headon track: frame", frames);
     double wall_sum = 0, face_gpu_sum = 0;
     size_t unreadable = 0;
+    // The overlay (paper Fig. 7's face part): the tracked face model shaded over the input, the
+    // landmarks found (green) and the model's (red), as the face fit's picture draws them.
+    std::optional<io::FrameSink> overlay;
+    if (overlay_path) {
+        auto sink = io::FrameSink::create(*overlay_path, 30.0, sequence->info.color->width, sequence->info.color->height);
+        if (!sink) return fail("--overlay: " + sink.error().reason);
+        overlay.emplace(std::move(*sink));
+    }
     vbr::FrameParams last_params;  // repeated for an unreadable frame
     last_params.pose.expression.assign(model->expression_count, 0.0);
     for (size_t f = 0; f < frames; ++f) {
@@ -207,6 +221,9 @@ int run_track(Args& args) {
             lines << line.dump() << '\n';
             tracked.push_back(std::move(lost));
             detected.emplace_back();
+            if (overlay)  // a black frame keeps the overlay's timing
+                if (auto ok = overlay->write(Image<glm::u8vec3>(sequence->info.color->width, sequence->info.color->height)); !ok)
+                    return fail("--overlay: " + ok.error().reason);
             continue;
         }
         const auto start = std::chrono::steady_clock::now();
@@ -252,9 +269,21 @@ int run_track(Args& args) {
             progress.update(f + 1, "face %s (%u of %u points), torso %s", result->face.tracked ? "tracked" : "lost",
                             result->face.dense_kept, result->face.dense_count,
                             result->torso ? (result->torso->lost ? "lost" : "tracked") : (result->torso_building ? "building" : "none"));
+        if (overlay) {
+            Image<glm::u8vec3> picture = frame->color;
+            if (result->face.tracked) {
+                std::vector<double> coefficients = result->face.identity;
+                coefficients.insert(coefficients.end(), result->face.expression.begin(), result->face.expression.end());
+                picture = facefit::face_fit_picture(frame->color, *model, face::reference::evaluate(*model, coefficients), camera,
+                                                    result->face.model_to_camera, points.value_or(landmarks::LandmarkPoints{}));
+            }
+            if (auto ok = overlay->write(picture); !ok) return fail("--overlay: " + ok.error().reason);
+        }
         tracked.push_back(std::move(*result));
         detected.push_back(points);
     }
+    if (overlay)
+        if (auto ok = overlay->finish(); !ok) return fail("--overlay: " + ok.error().reason);
     if (out_path)
         if (auto ok = io::write_file_atomic(*out_path, lines.str()); !ok) return fail(ok.error().reason);
 

@@ -70,7 +70,7 @@ add_test(NAME e2e.track_setup_video
 set_tests_properties(e2e.track_setup_video PROPERTIES FIXTURES_SETUP track_video)
 headon_e2e(track_rgb_only_video EXPECT_OUTPUT "no colour intrinsics: assuming a 60 deg"
   COMMAND ${HEADON_TOOL} track --sequence ${TRACK_OUT}/video_d12 --face-model ${E2E_OUT}/face_model.glb
-          --out ${TRACK_OUT}/video_d12.jsonl --json ${TRACK_OUT}/video_d12.json
+          --out ${TRACK_OUT}/video_d12.jsonl --json ${TRACK_OUT}/video_d12.json --overlay ${TRACK_OUT}/video_d12_overlay.mp4
   JSON ${TRACK_OUT}/video_d12.json
   CHECKS "frames>=30;face_lost_frames<=0;landmark_px_mean<=6;still_frames>=3;jitter_px_still<=1")
 set_tests_properties(e2e.track_rgb_only_video PROPERTIES FIXTURES_REQUIRED "track_video;face_model")
