@@ -14,6 +14,7 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/progress.h"
 #include "apps/headon/reenact_session.h"
 #include "engine/io/atomic_file.h"
 #include "engine/util/statistics.h"
@@ -67,6 +68,8 @@ int run_bench_reenact(Args& args) {
     std::vector<double> latency;
     std::map<std::string, std::vector<double>> pass_ms;
     std::deque<Clock::time_point> read_at;  // with smoothing an output is one frame late
+    std::map<std::string, std::vector<double>> tracking_pass_ms;
+    Progress progress("headon bench --reenact: frame", session->frame_count);
     for (size_t f = 0; f < session->frame_count; ++f) {
         read_at.push_back(Clock::now());
         const auto landmarks_start = Clock::now();
@@ -85,7 +88,7 @@ int run_bench_reenact(Args& args) {
         const reenact::ReenactedFrame& r = **done;
         const double output_latency = ms_since(read_at.front());
         read_at.pop_front();
-        std::fprintf(stderr, "\rheadon bench --reenact: frame %zu/%zu", f + 1, session->frame_count);
+        progress.update(f + 1);
         if (r.source_frame < k_skipped) continue;
         const reenact::StageTimes& t = r.times;
         const double compositing = t.compositing_gpu_ms;
@@ -97,8 +100,9 @@ int run_bench_reenact(Args& args) {
         columns["total"].ms.push_back(read_and_landmarks_ms + t.total_ms());
         latency.push_back(output_latency);
         for (const auto& p : r.synthesis_profile.passes) pass_ms[p.name].push_back(p.ms);
+        for (const auto& [name, ms] : r.tracking_pass_ms) tracking_pass_ms[name].push_back(ms);
     }
-    std::fprintf(stderr, "\n");
+    progress.end_line();
     if (gpu->validation_message_count()) {
         std::fprintf(stderr, "headon bench --reenact: %u validation message(s)\n", gpu->validation_message_count());
         return 1;
@@ -124,12 +128,19 @@ int run_bench_reenact(Args& args) {
     std::printf("  %-50s %9.2f      (paper 47.5)\n", "frames per second", report["fps"].get<double>());
     std::printf("  %-50s %9.1f ms\n", "capture-to-output latency", report["latency_ms"].get<double>());
     nlohmann::json passes = nlohmann::json::object();
-    std::printf("renderer graph, GPU per pass (median ms):\n");
+    std::printf("renderer graph, GPU per pass (median ms; those of 0.05 ms and more):\n");
     for (const auto& [name, values] : pass_ms) {
         passes[name] = median(values);
         if (passes[name].get<double>() >= 0.05) std::printf("  %-50s %9.2f\n", name.c_str(), passes[name].get<double>());
     }
     report["synthesis_passes_gpu_ms"] = passes;
+    nlohmann::json face_passes = nlohmann::json::object();
+    std::printf("face tracker, GPU per kind of pass (median ms):\n");
+    for (const auto& [name, values] : tracking_pass_ms) {
+        face_passes[name] = median(values);
+        std::printf("  %-50s %9.2f\n", name.c_str(), face_passes[name].get<double>());
+    }
+    report["face_tracking_passes_gpu_ms"] = face_passes;
     if (json_path)
         if (auto ok = io::write_file_atomic(*json_path, report.dump(2) + "\n"); !ok) {
             std::fprintf(stderr, "headon bench --reenact: --json: %s\n", ok.error().reason.c_str());

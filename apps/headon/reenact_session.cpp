@@ -84,6 +84,7 @@ Result<ReenactSession> ReenactSession::open(gpu::Context& context, const Reenact
     s.model_gpu = std::make_unique<face::FaceModelGpu>(std::move(*model_gpu));
     reenact::ReenactParams params = options.params;
     params.tracking.rgb_only = s.rgb_only;
+    params.toggles.head_translation = !s.rgb_only;  // motion_transfer.h: RGB-only depth is not to be trusted
     if (s.source && s.source->info.depth) params.tracking.face.depth.depth_scale = float(s.source->info.depth->unit_m);
     auto reenactor = reenact::Reenactor::create(context, *s.model, *s.model_gpu, *s.rig, s.source_camera, params);
     if (!reenactor) return reenactor.error();

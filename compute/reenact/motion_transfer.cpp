@@ -124,7 +124,9 @@ TransferredPose MotionTransfer::next(const SourceMotion& source) {
         const glm::dvec3 joint = m_skeleton.rest_positions[size_t(io::JointId::head)];
         const glm::dvec3 target_pivot = apply(m_reference_head, joint), carried_pivot = apply(carried, joint);
         const glm::dvec3 source_pivot = apply(m_source_place, joint);
-        const glm::dvec3 beyond_torso = apply(m_last_head_delta, source_pivot) - apply(torso_delta, source_pivot);
+        const glm::dvec3 beyond_torso = m_toggles.head_translation
+                                            ? apply(m_last_head_delta, source_pivot) - apply(torso_delta, source_pivot)
+                                            : glm::dvec3(0.0);
         out.head_motion = translation(carried_pivot + beyond_torso) * rotation_of(m_last_head_delta) * translation(-target_pivot) *
                           m_reference_head;
     } else {  // the head keeps its reference placement relative to the torso
@@ -138,7 +140,12 @@ TransferredPose MotionTransfer::next(const SourceMotion& source) {
         };
         glm::dmat4 face = skinned_face_motion(fitted.pose);
         for (int round = 0; round < k_face_rounds && turn_error_deg(face) > k_face_tolerance_deg; ++round) {
-            goal = out.head_motion * glm::inverse(face) * goal;
+            // Only the turn is corrected, about the head joint's goal: where the chain cannot reach
+            // the head (a far jump of the source, an RGB-only depth), the face's translation is off
+            // and correcting it too would twist the head to make up for it.
+            const glm::dmat4 turn = rotation_of(out.head_motion) * glm::transpose(rotation_of(face));
+            const glm::dvec3 pivot = apply(goal, m_skeleton.rest_positions[size_t(io::JointId::head)]);
+            goal = translation(pivot) * turn * translation(-pivot) * goal;
             fitted = body::fit_pose(m_skeleton, out.torso_motion, goal);
             face = skinned_face_motion(fitted.pose);
         }

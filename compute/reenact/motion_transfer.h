@@ -22,8 +22,10 @@
 // joint at M_head the rendered face turned by ~78 % of the wanted angle (actor 1 driven by actor 2:
 // the re-tracked output 4° short at 18° of turn). So the head joint's goal is corrected until the
 // rigid motion of the face's skinned vertices (rig mask "face", a subsample, rest expression) is
-// M_head: X ← M_head E(X)⁻¹ X, E(X) the vertices' best rigid fit after inverse kinematics to X,
-// until the face is within 0.02° (at most 8 rounds; 1–3 on the calibrated rigs).
+// M_head's rotation: X ← T(p) R(M_head) R(E(X))ᵀ T(−p) X, E(X) the vertices' best rigid fit after
+// inverse kinematics to X, p the head joint under X, until the face is within 0.02° (at most 8
+// rounds; 1–3 on the calibrated rigs). The rotation only: where the chain cannot reach the head the
+// face's position is off, and correcting it too twisted the head (an RGB-only source: 30° jumps).
 //
 // References (where the target stands when the source is at its reference frame):
 //   target_frontal   the rig keyframe of the face fit's frontal frame (rig.json stages.face_fit.
@@ -51,6 +53,10 @@ enum class TransferReference { target_frontal, source_aligned };
 struct TransferToggles {
     bool torso = true;
     bool head = true;        // off: the head rides on the torso
+    // Off: the head turns but does not move beyond where the torso carries it. For RGB-only
+    // sources, whose head distance rests on the mean face's size and jumps by centimetres
+    // (real video d12: 4 cm in one frame), which put the head beyond the chain's reach.
+    bool head_translation = true;
     bool expression = true;  // off: the rig's rest weights
 };
 

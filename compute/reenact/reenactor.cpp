@@ -69,6 +69,7 @@ Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<
     frame.times.face_ms = tracked->face.wall_ms;
     frame.times.body_ms = tracked->torso_ms;
     frame.times.gaze_ms = tracked->gaze_ms;
+    frame.tracking_pass_ms = tracked->face.pass_ms;
     frame.face_tracked = tracked->face.tracked;
     frame.lost_reason = tracked->face.lost_reason;
 
@@ -166,7 +167,7 @@ Result<ReenactedFrame> Reenactor::render(Pending pending) {
     frame.depth_mm = std::move(rendered->depth_mm);
     frame.synthesis_profile = rendered->profile;
     frame.times.synthesis_gpu_ms = rendered->profile.total_ms();
-    frame.times.compositing_gpu_ms = rendered->profile.stage_ms("reenact.");
+    frame.times.compositing_gpu_ms = rendered->profile.stage_ms("reenact.") + rendered->profile.stage_ms("eyes.");
     frame.times.synthesis_ms = ms_since(start);
     return std::move(frame);
 }

@@ -42,7 +42,7 @@ struct StageTimes {
     double face_ms = 0, body_ms = 0, gaze_ms = 0;      // its stages' wall times
     double transfer_ms = 0;
     double synthesis_ms = 0, synthesis_gpu_ms = 0;     // the renderer's graph, wall and GPU (compositing included)
-    double compositing_gpu_ms = 0;                     // its reenact.* passes
+    double compositing_gpu_ms = 0;                     // its reenact.* and eyes.* passes (mouth, eyes)
     double total_ms() const { return tracking_ms + transfer_ms + synthesis_ms; }
 };
 
@@ -58,6 +58,7 @@ struct ReenactedFrame {
     Image<uint16_t> depth_mm;          // with output_depth: the deformed proxy's depth there
     StageTimes times;
     graph::Profile synthesis_profile;  // the renderer's passes
+    std::vector<std::pair<std::string, double>> tracking_pass_ms;  // the face tracker's GPU time per kind of pass
 };
 
 class Reenactor {
