@@ -183,3 +183,25 @@ TEST(MotionTransfer, TheSkinnedFaceTurnsByTheWholeHeadMotion) {
     const double head_joint_turn = angle_deg(glm::dmat3(joints[2]) * glm::transpose(glm::dmat3(frontal)));
     EXPECT_GT(head_joint_turn, 20.5);  // the joint over-turns so the blended face lands on 20°
 }
+
+// An RGB-only source's head distance is not to be trusted: with head_translation off the target's
+// head turns as the source's does but stays where its torso carries it.
+TEST(MotionTransfer, WithoutHeadTranslationTheHeadTurnsInPlace) {
+    const glm::dmat4 frontal = rigid({0, 0.1, 0}, {0.02, 0, 0.1});
+    const io::RigBundle rig = make_rig(frontal, frontal);
+    for (bool moves : {true, false}) {
+        auto transfer = reenact::MotionTransfer::create(rig, reenact::TransferReference::target_frontal,
+                                                        {.head_translation = moves});
+        ASSERT_TRUE(transfer);
+        const glm::dmat4 h0 = rigid({0, 0, 0}, {0, 0, 0.8});
+        transfer->next({.face_tracked = true, .head_to_camera = h0});
+        // 10° about y and 5 cm nearer the camera.
+        const reenact::TransferredPose p =
+            transfer->next({.face_tracked = true, .head_to_camera = rigid({0, glm::radians(10.0), 0}, {0, 0, -0.05}) * h0});
+        EXPECT_NEAR(angle_deg(glm::dmat3(p.head_motion) * glm::transpose(glm::dmat3(frontal))), 10.0, 1e-9);
+        const glm::dvec3 pivot(frontal * glm::dvec4(rig.mesh.skeleton.rest_positions[2], 1.0));
+        const glm::dvec3 moved(p.head_motion * glm::dvec4(rig.mesh.skeleton.rest_positions[2], 1.0));
+        if (moves) EXPECT_GT(glm::length(moved - pivot), 0.04);
+        else EXPECT_NEAR(glm::length(moved - pivot), 0.0, 1e-12);
+    }
+}
