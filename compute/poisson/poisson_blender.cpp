@@ -44,65 +44,40 @@ Result<BlendResult> PoissonBlender::blend_detailed(graph::TransientPool& pool, c
     result.image = destination;
     result.window = region_window(mask, m_params.border);
     if (!result.window) {
-        m_has_previous = false;  // nothing solved: the next region starts cold
+        if (m_warm) m_warm->forget();  // nothing solved: the next region starts cold
         return result;
     }
     const uint32_t fw = uint32_t(destination.width), fh = uint32_t(destination.height);
     if (auto ok = check_window(fw, fh, *result.window); !ok) return ok.error();
 
-    if (m_warm_start && (fw != m_warm_width || fh != m_warm_height)) {
-        auto buffer = gpu::Buffer::create(m_context, {.size = VkDeviceSize(warm_start_values(fw, fh)) * 16,
-                                                      .name = "poisson.warm"});
-        if (!buffer) return buffer.error();
-        m_warm = std::move(*buffer);
-        m_warm_width = fw, m_warm_height = fh;
-        m_warm_cleared = false;
-        m_has_previous = false;
+    if (m_warm_start && (!m_warm || m_warm->frame_width() != fw || m_warm->frame_height() != fh)) {
+        auto warm = WarmStart::create(m_context, fw, fh, "poisson.warm");
+        if (!warm) return warm.error();
+        m_warm = std::move(*warm);
     }
 
     std::vector<uint32_t> destination_words, source_words, window_words;
     pack_rgba_words(destination, destination_words);
     pack_rgba_words(source, source_words);
     std::vector<glm::vec4> solution;
-    const float serial = float(m_serial % (1u << 24));
-    const float previous = float((m_serial + (1u << 24) - 1) % (1u << 24));
-    result.warm = m_warm_start && m_has_previous;
     graph::FrameGraph graph(&m_context, &pool);
     PoissonInputs in{.frame_width = fw, .frame_height = fh, .window = *result.window};
     in.destination = gpu_run::upload(graph, "poisson.destination", destination_words);
     in.source = gpu_run::upload(graph, "poisson.source", source_words);
     in.mask = gpu_run::upload(graph, "poisson.mask", mask.pixels);
-    if (m_warm_start) {
-        in.warm = graph.import_buffer("poisson.warm", m_warm);
-        if (!m_warm_cleared) {  // fresh memory: no serial may match by accident
-            struct Fill {
-                graph::BufferHandle warm;
-            };
-            in.warm = graph
-                          .add_pass<Fill>(
-                              "poisson.warm.clear", graph::PassKind::transfer,
-                              [&](graph::PassBuilder& b, Fill& d) {
-                                  d.warm = b.write(in.warm, graph::Access::transfer_write);
-                              },
-                              [](const Fill& d, graph::PassContext& ctx) {
-                                  ctx.fill_buffer(d.warm, 0xBF800000u);  // −1.0f everywhere: w = kUnsolved
-                              })
-                          .warm;
-        }
-        in.warm_serial_read = result.warm ? previous : kNoSerial;
-        in.warm_serial_write = serial;
-    }
+    if (m_warm) result.warm = m_warm->attach(graph, in);
     const PoissonSolve solve = add_poisson_solve(graph, in, m_params);
     gpu_run::read_into(graph, "poisson.readback.words", solve.words, window_words);
     gpu_run::read_into(graph, "poisson.readback.solution", solve.solution, solution);
-    if (auto ok = graph.compile(); !ok) return ok.error();
-    if (auto ok = graph.execute(); !ok) return ok.error();
-    result.profile = graph.profile();
-    m_warm_cleared = true;
-    if (m_warm_start) {
-        m_has_previous = true;
-        ++m_serial;
+    if (auto ok = graph.compile(); !ok) {
+        if (m_warm) m_warm->reset();
+        return ok.error();
     }
+    if (auto ok = graph.execute(); !ok) {
+        if (m_warm) m_warm->reset();
+        return ok.error();
+    }
+    result.profile = graph.profile();
 
     const PoissonWindow& w = *result.window;
     if (window_words.size() != w.pixels() || solution.size() != w.pixels())

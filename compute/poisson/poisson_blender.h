@@ -9,6 +9,7 @@
 #include <glm/glm.hpp>
 
 #include "compute/poisson/poisson_params.h"
+#include "compute/poisson/poisson_warm_start.h"
 #include "compute/poisson/poisson_window.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/resources.h"
@@ -40,7 +41,9 @@ public:
     Result<BlendResult> blend_detailed(graph::TransientPool& pool, const Image<glm::u8vec3>& destination,
                                        const Image<glm::u8vec3>& source, const Image<float>& mask);
     // The next call starts cold.
-    void reset() { m_has_previous = false; }
+    void reset() {
+        if (m_warm) m_warm->forget();
+    }
 
     const PoissonParams& params() const { return m_params; }
     void set_params(const PoissonParams& params) { m_params = params; }
@@ -51,11 +54,7 @@ private:
     gpu::Context& m_context;
     PoissonParams m_params;
     bool m_warm_start;
-    gpu::Buffer m_warm;  // frame-sized vec4, made on the first call (and for a new frame size)
-    uint32_t m_warm_width = 0, m_warm_height = 0;
-    bool m_warm_cleared = false;
-    bool m_has_previous = false;
-    uint32_t m_serial = 0;
+    std::optional<WarmStart> m_warm;  // made on the first call (and for a new frame size)
 };
 
 // The parameters a blend can run with (the checks create() makes).

@@ -108,9 +108,7 @@ Result<std::unique_ptr<EyeInsertion>> EyeInsertion::create(gpu::Context& context
     out->m_texture_buffer = std::move(*buffer);
     out->m_texture_buffer->set(out->m_textures.words);
     if (params.warm_start) {
-        auto warm = gpu::Buffer::create(
-            context, {.size = VkDeviceSize(poisson::warm_start_values(uint32_t(rig.colour.width), uint32_t(rig.colour.height))) * 16,
-                      .name = "eyes.poisson.warm"});
+        auto warm = poisson::WarmStart::create(context, uint32_t(rig.colour.width), uint32_t(rig.colour.height), "eyes.poisson.warm");
         if (!warm) return warm.error();
         out->m_warm = std::move(*warm);
     }
@@ -135,28 +133,7 @@ graph::BufferHandle EyeInsertion::add(graph::FrameGraph& graph, graph::BufferHan
     const EyeWarpImages warped = add_eye_warp(graph, m_texture_buffer->import(graph), *setup);
     poisson::PoissonInputs in{.frame_width = setup->width, .frame_height = setup->height};
     in.destination = frame_words, in.source = warped.words, in.mask = warped.mask, in.window = setup->window;
-    m_last_warm = false;
-    if (m_params.warm_start) {
-        in.warm = graph.import_buffer("eyes.poisson.warm", m_warm);
-        if (!m_warm_cleared) {  // fresh memory: no serial may match by accident
-            struct Fill {
-                graph::BufferHandle warm;
-            };
-            in.warm = graph
-                          .add_pass<Fill>(
-                              "eyes.poisson.warm.clear", graph::PassKind::transfer,
-                              [&](graph::PassBuilder& b, Fill& d) { d.warm = b.write(in.warm, graph::Access::transfer_write); },
-                              [](const Fill& d, graph::PassContext& ctx) { ctx.fill_buffer(d.warm, 0xBF800000u); })  // −1.0f: kUnsolved
-                          .warm;
-            m_warm_cleared = true;
-        }
-        const uint32_t serial = m_serial % (1u << 24), previous = (m_serial + (1u << 24) - 1) % (1u << 24);
-        m_last_warm = m_has_previous;
-        in.warm_serial_read = m_has_previous ? float(previous) : poisson::kNoSerial;
-        in.warm_serial_write = float(serial);
-        ++m_serial;
-        m_has_previous = true;
-    }
+    m_last_warm = m_warm && m_warm->attach(graph, in);
     const poisson::PoissonSolve solve = poisson::add_poisson_solve(graph, in, m_params.poisson, "eyes.poisson");
     m_last_blend = blend;
     m_last_setup = setup;

@@ -27,6 +27,7 @@
 #include "compute/common/persistent_buffer.h"
 #include "compute/eyes/eye_crop.h"
 #include "compute/poisson/poisson_params.h"
+#include "compute/poisson/poisson_warm_start.h"
 #include "compute/reenact/eye_warp.h"
 #include "engine/gpu/context.h"
 #include "engine/gpu/resources.h"
@@ -106,7 +107,7 @@ private:
         : m_params(params), m_textures(std::move(textures)), m_camera(camera), m_transition(params.transition_frames) {}
     void forget() {
         m_transition.reset();
-        m_has_previous = false;
+        if (m_warm) m_warm->forget();
         m_last_blend.reset();
         m_last_setup.reset();
         m_last_warm = false;
@@ -117,9 +118,7 @@ private:
     Intrinsics m_camera;
     EyeTransition m_transition;
     std::optional<passes::PersistentBuffer> m_texture_buffer;
-    gpu::Buffer m_warm;      // frame-sized vec4 (poisson_passes.h)
-    bool m_warm_cleared = false, m_has_previous = false;
-    uint32_t m_serial = 0;
+    std::optional<poisson::WarmStart> m_warm;  // with params.warm_start
     std::optional<EyeBlend> m_last_blend;
     std::optional<EyeWarpSetup> m_last_setup;
     bool m_last_warm = false;

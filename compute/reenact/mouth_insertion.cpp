@@ -11,8 +11,7 @@ Result<MouthInsertion> MouthInsertion::create(gpu::Context& context, uint32_t wi
     MouthInsertion m;
     m.m_params = params;
     m.m_width = width, m.m_height = height;
-    auto warm = gpu::Buffer::create(context, {.size = VkDeviceSize(poisson::warm_start_values(width, height)) * 16,
-                                              .name = "reenact.mouth_warm"});
+    auto warm = poisson::WarmStart::create(context, width, height, "reenact.mouth_warm");
     if (!warm) return warm.error();
     m.m_warm = std::move(*warm);
     return m;
@@ -20,12 +19,10 @@ Result<MouthInsertion> MouthInsertion::create(gpu::Context& context, uint32_t wi
 
 BufferHandle MouthInsertion::add(FrameGraph& graph, BufferHandle frame_words, BufferHandle source_words, uint32_t source_width,
                                  uint32_t source_height, const LipPolygon& target, const LipPolygon& source) {
-    const float serial = m_serial;
-    m_serial += 1.0f;
     const auto geometry = mouth_warp_geometry(target, source, int(m_width), int(m_height), int(source_width), int(source_height),
                                               m_params.warp);
     if (!geometry) {
-        m_previous.reset();
+        m_warm->forget();
         return frame_words;
     }
     const MouthWarpOutput warp = add_mouth_warp(graph, source_words, *geometry);
@@ -42,22 +39,7 @@ BufferHandle MouthInsertion::add(FrameGraph& graph, BufferHandle frame_words, Bu
                               .source = warp.warped,
                               .mask = warp.mask,
                               .window = window};
-    in.warm = graph.import_buffer("reenact.mouth_warm", m_warm);
-    if (!m_warm_cleared) {  // fresh memory: no serial may match by accident (poisson_passes.h)
-        struct Clear {
-            BufferHandle warm;
-        };
-        in.warm = graph
-                      .add_pass<Clear>(
-                          "reenact.mouth_warm.clear", PassKind::transfer,
-                          [&](PassBuilder& b, Clear& d) { d.warm = b.write(in.warm, Access::transfer_write); },
-                          [](const Clear& d, PassContext& ctx) { ctx.fill_buffer(d.warm, 0xBF800000u); })  // −1.0f: kUnsolved
-                      .warm;
-        m_warm_cleared = true;
-    }
-    in.warm_serial_read = m_previous ? *m_previous : poisson::kNoSerial;
-    in.warm_serial_write = serial;
-    m_previous = serial;
+    m_warm->attach(graph, in);
     const poisson::PoissonSolve solve = poisson::add_poisson_solve(graph, in, m_params.blend, "reenact.mouth_blend");
     return poisson::add_poisson_paste(graph, frame_words, solve, in, "reenact.mouth_blend");
 }

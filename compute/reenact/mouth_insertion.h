@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "compute/poisson/poisson_params.h"
+#include "compute/poisson/poisson_warm_start.h"
 #include "compute/reenact/mouth_warp.h"
-#include "engine/gpu/resources.h"
 #include "engine/gpu/context.h"
 #include "engine/graph/frame_graph.h"
 
@@ -32,20 +32,14 @@ public:
                             uint32_t source_width, uint32_t source_height, const LipPolygon& target, const LipPolygon& source);
 
     // A frame with no mouth to insert (no source landmarks): the next one starts cold.
-    void skip() {
-        m_previous.reset();
-        m_serial += 1.0f;
-    }
+    void skip() { m_warm->forget(); }
     const MouthInsertionParams& params() const { return m_params; }
 
 private:
     MouthInsertion() = default;
     MouthInsertionParams m_params;
     uint32_t m_width = 0, m_height = 0;
-    gpu::Buffer m_warm;
-    bool m_warm_cleared = false;
-    float m_serial = 0;                   // this frame's
-    std::optional<float> m_previous;      // the last frame that inserted a mouth, when it was the one before
+    std::optional<poisson::WarmStart> m_warm;
 };
 
 }  // namespace headon::reenact
