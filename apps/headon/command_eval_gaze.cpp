@@ -10,6 +10,7 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/picture_file.h"
 #include "compute/gaze/gaze_eval.h"
 #include "compute/landmarks/dlib_landmarks.h"
 #include "engine/io/atomic_file.h"
@@ -82,9 +83,7 @@ Result<void> write_overlay(const std::filesystem::path& path, const io::Sequence
     cv::Mat picture, bgr;
     cv::vconcat(rows, picture);
     cv::cvtColor(picture, bgr, cv::COLOR_RGB2BGR);
-    std::vector<uchar> png;
-    cv::imencode(".png", bgr, png);
-    return io::write_file_atomic(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+    return write_picture_png(path, bgr);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/picture_file.h"
 #include "apps/headon/progress.h"
 #include "apps/headon/reenact_session.h"
 #include "compute/body/pose_fit.h"
@@ -233,10 +234,7 @@ int run_eval_reenact(Args& args) {
         }
         cv::Mat sheet;
         cv::vconcat(rows, sheet);
-        std::vector<uchar> png;
-        cv::imencode(".png", sheet, png);
-        if (auto ok = io::write_file_atomic(*picture_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size())); !ok)
-            return fail("--side-by-side: " + ok.error().reason);
+        if (auto ok = write_picture_png(*picture_path, sheet); !ok) return fail("--side-by-side: " + ok.error().reason);
     }
     if (json_path)
         if (auto ok = io::write_file_atomic(*json_path, report.dump(2) + "\n"); !ok) return fail("--json: " + ok.error().reason);

@@ -11,6 +11,7 @@
 #include "apps/headon/commands.h"
 #include "apps/headon/face_model_source.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/picture_file.h"
 #include "apps/headon/progress.h"
 #include "apps/headon/reenact_session.h"
 #include "engine/io/atomic_file.h"
@@ -158,10 +159,7 @@ int run_reenact(Args& args) {
         cv::Mat sheet, bgr;
         cv::vconcat(picture.rows, sheet);
         cv::cvtColor(sheet, bgr, cv::COLOR_RGB2BGR);
-        std::vector<uchar> png;
-        cv::imencode(".png", bgr, png);
-        if (auto ok = io::write_file_atomic(*picture_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size())); !ok)
-            return fail("--picture: " + ok.error().reason);
+        if (auto ok = write_picture_png(*picture_path, bgr); !ok) return fail("--picture: " + ok.error().reason);
     }
     nlohmann::json report = totals.json();
     report["source_frames"] = frames;

@@ -13,6 +13,7 @@
 
 #include "apps/headon/commands.h"
 #include "apps/headon/gpu_setup.h"
+#include "apps/headon/picture_file.h"
 #include "apps/headon/progress.h"
 #include "compute/vbr/render_metrics.h"
 #include "compute/vbr/render_session.h"
@@ -254,10 +255,7 @@ int run_eval(Args& args) {
         }
         cv::Mat picture;
         cv::vconcat(rows, picture);
-        std::vector<uchar> png;
-        cv::imencode(".png", picture, png);
-        if (auto ok = io::write_file_atomic(*picture_path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size())); !ok)
-            return fail(command, "--side-by-side: " + ok.error().reason);
+        if (auto ok = write_picture_png(*picture_path, picture); !ok) return fail(command, "--side-by-side: " + ok.error().reason);
     }
     if (json_path)
         if (auto ok = io::write_file_atomic(*json_path, json.dump(2) + "\n"); !ok) return fail(command, "--json: " + ok.error().reason);

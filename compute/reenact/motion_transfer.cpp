@@ -6,7 +6,7 @@
 
 #include "compute/body/pose_fit.h"
 #include "compute/eval/trajectory_metrics.h"
-#include "engine/io/sequence_json.h"
+#include "compute/reenact/rig_face_fit.h"
 #include "engine/util/quoted.h"
 
 namespace headon::reenact {
@@ -33,37 +33,28 @@ constexpr double k_face_tolerance_deg = 0.02;
 Result<MotionTransfer> MotionTransfer::create(const io::RigBundle& rig, TransferReference reference,
                                               const TransferToggles& toggles) {
     const std::filesystem::path file = rig.dir / "rig.json";
-    const nlohmann::json* fit = nullptr;
-    if (rig.info.contains("stages") && rig.info["stages"].is_object() && rig.info["stages"].contains("face_fit"))
-        fit = &rig.info["stages"]["face_fit"];
-    if (!fit || !fit->is_object() || !fit->contains("model_to_proxy"))
-        return make_error(quoted(file) + " has no stages.face_fit.model_to_proxy: where the target's face is at rest");
-    auto face = io::parse_rigid_rows((*fit)["model_to_proxy"], file, "stages.face_fit.model_to_proxy");
-    if (!face) return face.error();
+    auto fit = read_rig_face_fit(rig);
+    if (!fit) return fit.error();
     if (rig.keyframes.empty()) return make_error(quoted(file) + ": the rig has no keyframes");
 
     MotionTransfer t;
     t.m_skeleton = rig.mesh.skeleton;
     t.m_reference = reference;
     t.m_toggles = toggles;
-    t.m_face_inverse = glm::inverse(*face);
-    {
-        const auto frontal = fit->find("frontal_frame");
-        if (frontal == fit->end() || !frontal->is_number_integer() || frontal->get<int64_t>() < 0)
-            return make_error(quoted(file) + " has no stages.face_fit.frontal_frame: the target's reference frame");
-        // The keyframe of the frontal frame, or the nearest one when keyframes were thinned.
-        const size_t wanted = frontal->get<size_t>();
-        const io::RigKeyframe* best = &rig.keyframes.front();
-        for (const io::RigKeyframe& k : rig.keyframes)
-            if (std::llabs(long(k.frame) - long(wanted)) < std::llabs(long(best->frame) - long(wanted))) best = &k;
-        // Keyframe parts go into the colour camera; the rig's motions are proxy → depth camera.
-        const glm::dmat4 depth_from_colour = glm::inverse(rig.depth_to_colour);
-        t.m_frontal_torso = depth_from_colour * best->camera_from_part[size_t(io::JointId::torso)];
-        t.m_frontal_head = depth_from_colour * best->camera_from_part[size_t(io::JointId::head)];
-        if (reference == TransferReference::target_frontal) {
-            t.m_reference_torso = t.m_frontal_torso;
-            t.m_reference_head = t.m_frontal_head;
-        }
+    t.m_face_inverse = glm::inverse(fit->model_to_proxy);
+    if (!fit->frontal_frame) return make_error(quoted(file) + " has no stages.face_fit.frontal_frame: the target's reference frame");
+    // The keyframe of the frontal frame, or the nearest one when keyframes were thinned.
+    const size_t wanted = *fit->frontal_frame;
+    const io::RigKeyframe* best = &rig.keyframes.front();
+    for (const io::RigKeyframe& k : rig.keyframes)
+        if (std::llabs(long(k.frame) - long(wanted)) < std::llabs(long(best->frame) - long(wanted))) best = &k;
+    // Keyframe parts go into the colour camera; the rig's motions are proxy → depth camera.
+    const glm::dmat4 depth_from_colour = glm::inverse(rig.depth_to_colour);
+    t.m_frontal_torso = depth_from_colour * best->camera_from_part[size_t(io::JointId::torso)];
+    t.m_frontal_head = depth_from_colour * best->camera_from_part[size_t(io::JointId::head)];
+    if (reference == TransferReference::target_frontal) {
+        t.m_reference_torso = t.m_frontal_torso;
+        t.m_reference_head = t.m_frontal_head;
     }
     if (const auto face_mask = rig.mesh.masks.find("face"); face_mask != rig.mesh.masks.end()) {
         std::vector<size_t> face_vertices;

@@ -19,11 +19,18 @@
 #include <glm/glm.hpp>
 
 #include "common/reenact_interface.h"
+#include "compute/landmarks/face_landmarks.h"
 #include "engine/graph/frame_graph.h"
 
 namespace headon::reenact {
 
 using LipPolygon = std::array<glm::dvec2, 8>;  // iBUG 60–67, pixels (+0.5 centres)
+
+inline LipPolygon inner_lips(const landmarks::LandmarkPoints& points) {
+    LipPolygon lips;
+    for (size_t k = 0; k < lips.size(); ++k) lips[k] = points[60 + k];
+    return lips;
+}
 
 struct MouthWarpParams {
     double enlarge = 1.25;      // both polygons about their centres (the lips are ~20 % of the mouth's height)

@@ -94,37 +94,24 @@ Result<std::optional<ReenactedFrame>> Reenactor::next(size_t index, const Image<
     }
     Pending pending;
     if (m_mouth && points) {
-        LipPolygon lips;
-        for (size_t k = 0; k < lips.size(); ++k) lips[k] = (*points)[60 + k];
-        pending.source_lips = lips;
+        pending.source_lips = inner_lips(*points);
         pending.source = colour;
     }
-    if (m_params.smoothing) {
-        std::optional<vbr::FrameParams> ready = m_smoother.push(frame.params);
-        frame.times.transfer_ms = ms_since(start);
-        pending.frame = std::move(frame);
-        m_pending.push_back(std::move(pending));
-        if (!ready) return std::optional<ReenactedFrame>();
-        Pending out = std::move(m_pending.front());
-        m_pending.pop_front();
-        out.frame.params = *ready;
-        auto rendered = render(std::move(out));
-        if (!rendered) return rendered.error();
-        return std::optional<ReenactedFrame>(std::move(*rendered));
-    }
     frame.times.transfer_ms = ms_since(start);
+    const vbr::FrameParams params = frame.params;
     pending.frame = std::move(frame);
-    auto rendered = render(std::move(pending));
-    if (!rendered) return rendered.error();
-    return std::optional<ReenactedFrame>(std::move(*rendered));
+    m_pending.push_back(std::move(pending));
+    // With smoothing the frame before this one is ready (none after the first); without, this one.
+    return render_next(m_params.smoothing ? m_smoother.push(params) : std::optional<vbr::FrameParams>(params));
 }
 
-Result<std::optional<ReenactedFrame>> Reenactor::finish() {
-    std::optional<vbr::FrameParams> last = m_smoother.finish();
-    if (!last || m_pending.empty()) return std::optional<ReenactedFrame>();
+Result<std::optional<ReenactedFrame>> Reenactor::finish() { return render_next(m_smoother.finish()); }
+
+Result<std::optional<ReenactedFrame>> Reenactor::render_next(const std::optional<vbr::FrameParams>& ready) {
+    if (!ready || m_pending.empty()) return std::optional<ReenactedFrame>();
     Pending out = std::move(m_pending.front());
-    m_pending.clear();
-    out.frame.params = *last;
+    m_pending.pop_front();
+    out.frame.params = *ready;
     auto rendered = render(std::move(out));
     if (!rendered) return rendered.error();
     return std::optional<ReenactedFrame>(std::move(*rendered));
@@ -141,8 +128,7 @@ Result<ReenactedFrame> Reenactor::render(Pending pending) {
         const landmarks::LandmarkPoints target = m_target_face->landmarks(face_motion, frame.params.pose.expression);
         post = [&, face_motion, target](graph::FrameGraph& graph, graph::BufferHandle frame_words) {
             if (m_mouth && pending.source_lips) {
-                LipPolygon target_lips;
-                for (size_t k = 0; k < target_lips.size(); ++k) target_lips[k] = target[60 + k];
+                const LipPolygon target_lips = inner_lips(target);
                 std::vector<uint32_t> source_words;
                 pack_rgba_words(pending.source, source_words);
                 const graph::BufferHandle source = graph.upload_new_buffer("reenact.source_words", source_words.data(),

@@ -87,6 +87,8 @@ private:
         Image<glm::u8vec3> source;           // kept only with the mouth on
         std::optional<LipPolygon> source_lips;
     };
+    // The oldest pending frame rendered with `ready` (its parameters, smoothed or not), if any.
+    Result<std::optional<ReenactedFrame>> render_next(const std::optional<vbr::FrameParams>& ready);
     Result<ReenactedFrame> render(Pending pending);
 
     gpu::Context& m_context;
