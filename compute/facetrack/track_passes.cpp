@@ -29,6 +29,19 @@ std::vector<uint32_t> track_dense_vertices(const face::FaceModel& model, const F
     return facefit::fit_dense_vertices(model, rule);
 }
 
+shader::FitSolvePush stage_solve_push(const face::FaceModel& model, const FaceTrackParams& params, const TrackStage& stage,
+                                      bool identity_free, const facefit::FitLayout& layout) {
+    shader::FitSolvePush solve{};
+    solve.identity_count = model.identity_count;
+    solve.expression_count = model.expression_count;
+    solve.identity_weight = params.identity_weight * stage.prior_scale;
+    solve.expression_weight = (identity_free ? params.identity_expression_weight : params.expression_weight) * stage.prior_scale;
+    solve.lambda_initial = params.lambda_initial;
+    solve.frozen_targets = identity_free ? 0u : model.identity_count;
+    solve.first_target = layout.first_target();
+    return solve;
+}
+
 shader::TrackCorrespondencePush correspondence_push(const depth::PyramidLevel& level, uint32_t dense_count,
                                                     uint32_t landmark_count, const TrackStage& stage,
                                                     const FaceTrackParams& params) {
@@ -120,15 +133,7 @@ BufferHandle add_face_tracking(graph::FrameGraph& graph, const face::FaceModel& 
             gpu_run::upload(graph, "facetrack.landmarks.s" + std::to_string(s), landmarks);
         const shader::TrackCorrespondencePush push =
             correspondence_push(level, problem.dense_count, problem.landmark_count, stage, params);
-        shader::FitSolvePush solve{};
-        solve.identity_count = model.identity_count;
-        solve.expression_count = model.expression_count;
-        solve.identity_weight = params.identity_weight * stage.prior_scale;
-        solve.expression_weight =
-            (identity_free ? params.identity_expression_weight : params.expression_weight) * stage.prior_scale;
-        solve.lambda_initial = params.lambda_initial;
-        solve.frozen_targets = identity_free ? 0u : model.identity_count;
-        solve.first_target = layout.first_target();
+        shader::FitSolvePush solve = stage_solve_push(model, params, stage, identity_free, layout);
         // One more evaluation than steps: the last one only accepts or rejects the last step.
         for (int i = 0; i <= stage.iterations; ++i) {
             const std::string suffix = ".t.s" + std::to_string(s) + ".i" + std::to_string(i);

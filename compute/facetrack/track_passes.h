@@ -25,6 +25,11 @@ namespace headon::facetrack {
 // fitting set up to forehead_limit_m above the brows).
 std::vector<uint32_t> track_dense_vertices(const face::FaceModel& model, const FaceTrackParams& params);
 
+// The Levenberg–Marquardt solve's push constants of one stage, for both modes: the priors scaled by
+// the stage, the expressions held near neutral while the identity is free, the identity frozen after.
+shader::FitSolvePush stage_solve_push(const face::FaceModel& model, const FaceTrackParams& params, const TrackStage& stage,
+                                      bool identity_free, const facefit::FitLayout& layout);
+
 shader::TrackCorrespondencePush correspondence_push(const depth::PyramidLevel& level, uint32_t dense_count,
                                                     uint32_t landmark_count, const TrackStage& stage,
                                                     const FaceTrackParams& params);

@@ -6,6 +6,7 @@
 #include "compute/common/gpu_run.h"
 #include "compute/common/pass_helpers.h"
 #include "compute/face/blendshape_passes.h"
+#include "compute/facetrack/track_passes.h"
 
 namespace headon::facetrack {
 
@@ -174,15 +175,7 @@ BufferHandle add_face_tracking_rgb(graph::FrameGraph& graph, const face::FaceMod
         std::vector<shader::TrackLandmark2d> records = problem.landmarks;
         for (auto& r : records) r.weight *= stage.landmark_px_weight;
         const BufferHandle landmark_buffer = gpu_run::upload(graph, "facetrack.landmarks_2d.s" + std::to_string(s), records);
-        shader::FitSolvePush solve{};
-        solve.identity_count = model.identity_count;
-        solve.expression_count = model.expression_count;
-        solve.identity_weight = params.identity_weight * stage.prior_scale;
-        solve.expression_weight =
-            (identity_free ? params.identity_expression_weight : params.expression_weight) * stage.prior_scale;
-        solve.lambda_initial = params.lambda_initial;
-        solve.frozen_targets = identity_free ? 0u : model.identity_count;
-        solve.first_target = layout.first_target();
+        shader::FitSolvePush solve = stage_solve_push(model, params, stage, identity_free, layout);
         for (int i = 0; i <= stage.iterations; ++i) {
             const std::string suffix = ".r.s" + std::to_string(s) + ".i" + std::to_string(i);
             const BufferHandle mesh = positions(buffers.coefficients);

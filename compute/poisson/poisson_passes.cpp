@@ -81,34 +81,22 @@ private:
     }
 
     BufferHandle sweep(uint32_t l, BufferHandle u, Operator op, const std::string& suffix) {
-        struct Data {
-            BufferHandle u, system, couplings, next;
-        };
-        const std::string pass = m_name + ".sweep" + suffix;
-        return m_graph
-            .add_pass<Data>(
-                pass, PassKind::compute,
-                [&](PassBuilder& b, Data& d) {
-                    d.u = b.read(u);
-                    d.system = b.read(op.system);
-                    d.couplings = b.read(op.couplings);
-                    d.next = b.write(b.create_buffer({.size = level_bytes(m_levels[l]), .name = pass}));
-                },
-                [pipeline = m_sweep, push = level_push(l), groups = pixel_groups(m_levels[l])](const Data& d,
-                                                                                               PassContext& ctx) {
-                    ctx.dispatch(pipeline, {d.u, d.system, d.couplings, d.next}, push, groups);
-                })
-            .next;
+        return sweep_pass(m_name + ".sweep" + suffix, m_sweep, level_push(l), pixel_groups(m_levels[l]), l, u, op);
     }
 
     // `count` sweeps of a small level in one single-workgroup pass (shared_sweeps.comp).
     BufferHandle shared_sweeps(uint32_t l, BufferHandle u, Operator op, uint32_t count, const std::string& suffix) {
+        shader::PoissonLevelPush push = level_push(l);
+        push.sweeps = count;
+        return sweep_pass(m_name + ".shared_sweeps" + suffix, m_shared_sweeps, push, {1, 1, 1}, l, u, op);
+    }
+
+    // The two kinds of sweep pass: u and the level's operator in, the next iterate out.
+    BufferHandle sweep_pass(const std::string& pass, const gpu::ComputePipeline* pipeline, const shader::PoissonLevelPush& push,
+                            glm::uvec3 groups, uint32_t l, BufferHandle u, Operator op) {
         struct Data {
             BufferHandle u, system, couplings, next;
         };
-        const std::string pass = m_name + ".shared_sweeps" + suffix;
-        shader::PoissonLevelPush push = level_push(l);
-        push.sweeps = count;
         return m_graph
             .add_pass<Data>(
                 pass, PassKind::compute,
@@ -118,8 +106,8 @@ private:
                     d.couplings = b.read(op.couplings);
                     d.next = b.write(b.create_buffer({.size = level_bytes(m_levels[l]), .name = pass}));
                 },
-                [pipeline = m_shared_sweeps, push](const Data& d, PassContext& ctx) {
-                    ctx.dispatch(pipeline, {d.u, d.system, d.couplings, d.next}, push, {1, 1, 1});
+                [pipeline, push, groups](const Data& d, PassContext& ctx) {
+                    ctx.dispatch(pipeline, {d.u, d.system, d.couplings, d.next}, push, groups);
                 })
             .next;
     }
