@@ -59,10 +59,9 @@ Check check_landmarks_2d(gpu::Context& context, graph::TransientPool& pool, face
     const shader::TrackLandmark2dPush push = landmark_2d_push(camera, uint32_t(records.size()), 0, params);
     const glm::dmat4 start = glm::translate(true_pose, glm::dvec3(-0.004, 0.003, 0.003)) *
                              glm::rotate(glm::dmat4(1.0), glm::radians(2.0), glm::dvec3(0, 1, 0));
-    std::vector<float> coefficients(truth.begin(), truth.end());
-    coefficients = face::pack_coefficients(
-        model, std::vector<float>(coefficients.begin(), coefficients.begin() + model.identity_count),
-        std::vector<float>(coefficients.begin() + model.identity_count, coefficients.end()));
+    const std::vector<float> coefficients = face::pack_coefficients(
+        model, std::vector<float>(truth.begin(), truth.begin() + model.identity_count),
+        std::vector<float>(truth.begin() + model.identity_count, truth.end()));
     std::vector<glm::vec4> positions;
     std::vector<shader::FitConstraint> constraints;
     {
